@@ -1,0 +1,28 @@
+cmake_minimum_required(VERSION 3.25)
+project(tabletsim VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release by default: the solvers are useless at -O0.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+# sqrt stays scalar in vectorised loops unless errno is off (DESIGN.md §5b).
+add_compile_options($<$<CONFIG:Release>:-fno-math-errno>)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
+include(TabletsimDependencies)
+include(TabletsimVersion)
+
+enable_testing()
+add_subdirectory(src)
+add_subdirectory(utilities)
+add_subdirectory(bench)
+add_subdirectory(tests)

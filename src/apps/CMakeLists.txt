@@ -1,0 +1,1 @@
+# The solvers (compactTablet, spinUpFlow, dissolveTablet) arrive with their issues.

@@ -1,0 +1,3 @@
+tabletsim_library(core
+  SOURCES Dict.cpp
+  DEPENDS yaml-cpp)

@@ -1,0 +1,15 @@
+include(GoogleTest)
+# One GoogleTest executable per module, mirroring src/.
+function(tabletsim_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} GTest::gtest_main)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  target_compile_definitions(${name} PRIVATE TABLETSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                             TABLETSIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(geometry)
+add_subdirectory(io)
