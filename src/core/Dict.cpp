@@ -25,7 +25,7 @@ std::string location(const std::string& file, const YAML::Mark& mark) {
 YAML::Node loadFile(const std::string& text, const std::string& name) {
     try {
         YAML::Node node = YAML::Load(text);
-        if (!node.IsDefined() || node.IsNull()) node = YAML::Node(YAML::NodeType::Map);
+        if (!node.IsDefined() || node.IsNull()) node.reset(YAML::Node(YAML::NodeType::Map));
         if (!node.IsMap())
             throw InputError(location(name, node.Mark()) + ": error: expected a dictionary (key: value lines)");
         return node;
@@ -158,7 +158,7 @@ std::string Dict::where(const std::string& key) const {
         auto [node, file] = lookup(key);
         if (file) return location(*file, node.Mark());
     }
-    if (user_.IsDefined()) return location(file_, user_.Mark());
+    if (user_.IsMap()) return location(file_, user_.Mark());
     return location(defaultsFile_, defaults_.Mark());
 }
 
@@ -230,6 +230,33 @@ std::string Dict::word(const std::string& key, const std::vector<std::string>& c
     return v;
 }
 
+std::vector<std::string> Dict::texts(const std::string& key) const {
+    const YAML::Node n = require(key, "a list of text values");
+    if (!n.IsSequence()) fail(key, "expected a list of text values (lines starting with '- '), got " + nodeText(n));
+    const std::string* file = lookup(key).second;
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < n.size(); ++i) {
+        if (!n[i].IsScalar()) failAt(n[i], *file, key, "entry " + std::to_string(i + 1) + ": expected a text value");
+        out.push_back(n[i].Scalar());
+    }
+    return out;
+}
+
+std::vector<std::string> Dict::words(const std::string& key, const std::vector<std::string>& choices) const {
+    const YAML::Node n = require(key, "a list of names from: " + joined(choices));
+    if (!n.IsSequence()) fail(key, "expected a list like [" + joined(choices) + "], got " + nodeText(n));
+    const std::string* file = lookup(key).second;
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < n.size(); ++i) {
+        const YAML::Node e = n[i];
+        if (!e.IsScalar() || std::find(choices.begin(), choices.end(), e.Scalar()) == choices.end())
+            failAt(e, *file, key, "entry " + std::to_string(i + 1) + ": unknown name " + nodeText(e) +
+                                      "; valid choices: " + joined(choices));
+        out.push_back(e.Scalar());
+    }
+    return out;
+}
+
 std::vector<double> Dict::numbers(const std::string& key, const Range& range, std::size_t minCount,
                                   std::size_t maxCount) const {
     const YAML::Node n = require(key, "a list of numbers");
@@ -272,21 +299,23 @@ Dict Dict::sub(const std::string& key) const {
 
 std::optional<Dict> Dict::optionalSub(const std::string& key) const {
     touch(key);
+    // yaml-cpp's Node::operator= assigns through to the node: rebind with reset().
+    // A default-constructed Node is a defined null: track presence separately.
     YAML::Node u, d;
-    if (user_.IsDefined() && user_.IsMap()) {
+    bool hasU = false, hasD = false;
+    if (user_.IsMap()) {
         const YAML::Node& cu = user_;
-        u = cu[key];
+        if (cu[key]) u.reset(cu[key]), hasU = true;
     }
-    if (defaults_.IsDefined() && defaults_.IsMap()) {
+    if (defaults_.IsMap()) {
         const YAML::Node& cd = defaults_;
-        d = cd[key];
+        if (cd[key] && cd[key].IsMap()) d.reset(cd[key]), hasD = true;
     }
-    if (u && !u.IsMap()) failAt(u, file_, key, "expected a dictionary, got " + nodeText(u));
-    if (!u && !d) return std::nullopt;
-    if (d && !d.IsMap()) d = YAML::Node();
+    if (hasU && !u.IsMap()) failAt(u, file_, key, "expected a dictionary, got " + nodeText(u));
+    if (!hasU && !hasD) return std::nullopt;
     // Once the user names another model type, the defaults written for the default type do
     // not apply: only keys common to both are taken (each model reads what it needs).
-    return Dict(u ? u : YAML::Node(), d ? d : YAML::Node(), file_, defaultsFile_, path(key), tracker_);
+    return Dict(u, d, file_, defaultsFile_, path(key), tracker_);
 }
 
 std::vector<std::string> Dict::userKeys() const {
@@ -298,7 +327,7 @@ std::vector<std::string> Dict::userKeys() const {
 
 std::vector<std::string> Dict::keys() const {
     std::vector<std::string> out = userKeys();
-    if (!user_.IsDefined() && defaults_.IsDefined() && defaults_.IsMap())
+    if (!user_.IsMap() && defaults_.IsDefined() && defaults_.IsMap())
         for (const auto& kv : defaults_) out.push_back(kv.first.Scalar());
     return out;
 }

@@ -51,6 +51,9 @@ public:
     std::string text(const std::string& key) const;
     // A name that must be one of `choices`; the message lists them.
     std::string word(const std::string& key, const std::vector<std::string>& choices) const;
+    std::vector<std::string> texts(const std::string& key) const;  // a list of text values
+    // A list of names, each one of `choices`.
+    std::vector<std::string> words(const std::string& key, const std::vector<std::string>& choices) const;
     std::vector<double> numbers(const std::string& key, const Range& range = {}, std::size_t minCount = 0,
                                 std::size_t maxCount = std::numeric_limits<std::size_t>::max()) const;
     // A fixed-length vector, e.g. a point (m).

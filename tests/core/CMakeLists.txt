@@ -1,1 +1,3 @@
-
+tabletsim_test(coreTests
+  SOURCES DictTest.cpp TimeNameTest.cpp
+  DEPENDS tabletsim::core)

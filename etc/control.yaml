@@ -1,0 +1,14 @@
+# Defaults for system/control.yaml: run control for every stage, as OpenFOAM's controlDict.
+format: 1
+startFrom: latestTime    # latestTime | startTime | firstTime
+startTime: 0             # s; used with startFrom: startTime
+maxClockTime: 0          # s of wall time; > 0: write a complete time folder and stop cleanly
+progressInterval: 10     # s of wall time between progress lines
+writeFormat: binary      # binary | ascii (VTK files)
+spinUp:
+  endTime: 30            # s of paddle time at most; stops earlier once the flow is developed
+  writeInterval: 5       # s
+dissolution:
+  endTime: 1800          # s
+  writeInterval: 60      # s
+functions: {}            # named function objects: probes, samplingZone, torque

@@ -1,0 +1,41 @@
+#pragma once
+// system/control.yaml: where a stage starts, when it ends and writes, wall-clock limits, and
+// the function objects (probes, sampling zone, torque) that write postProcessing/.
+#include "Dict.h"
+
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace tabletsim {
+
+enum class StartFrom { latestTime, startTime, firstTime };
+
+struct StageControl {
+    double endTime = 0;        // s
+    double writeInterval = 0;  // s
+};
+
+struct FunctionObject {
+    std::string name;
+    std::string type;  // probes | samplingZone | torque
+    std::map<std::string, std::array<double, 3>> points;  // probes: named points (m)
+    std::vector<std::string> fields;                       // probes: what to sample
+    double writeInterval = 0;                              // s; 0: every step that writes
+};
+
+struct Control {
+    StartFrom startFrom = StartFrom::latestTime;
+    double startTime = 0;
+    double maxClockTime = 0;  // s; 0: none
+    double progressInterval = 10;
+    bool binaryVtk = true;
+    StageControl spinUp, dissolution;
+    std::vector<FunctionObject> functions;
+};
+
+Control readControl(const Dict& control);
+const std::vector<std::string>& functionObjectTypes();
+
+} // namespace tabletsim

@@ -1,0 +1,3 @@
+tabletsim_library(dem
+  SOURCES DemSettings.cpp
+  DEPENDS tabletsim::core)

@@ -1,0 +1,133 @@
+#include "DemSettings.h"
+
+#include <cmath>
+#include <numeric>
+
+namespace tabletsim::dem {
+
+const std::vector<std::string>& particleRoles() {
+    static const std::vector<std::string> roles{"api", "solubleExcipient", "insolubleExcipient", "disintegrant"};
+    return roles;
+}
+
+const std::vector<std::string>& contactModels() {
+    static const std::vector<std::string> models{"edinburgh", "hertz", "hooke/hysteresis"};
+    return models;
+}
+
+namespace {
+
+const Range particleRadius = Range::between(1e-6, 0.01);  // m
+
+Material readMaterial(const Dict& d) {
+    Material m;
+    m.youngsModulus = d.number("youngsModulus", Range::positive());
+    m.poissonRatio = d.number("poissonRatio", Range{-1.0, 0.5, true, true});
+    m.restitution = d.number("restitution", Range{0.0, 1.0, true, false});
+    m.friction = d.number("friction", Range::atLeast(0));
+    m.rollingFriction = d.number("rollingFriction", Range::atLeast(0));
+    m.density = d.number("density", Range::between(100, 25000));
+    return m;
+}
+
+// "radius" or "diameter" says which the numbers are; both is an error.
+double radiusOrDiameter(const Dict& d, const std::string& radiusKey, const std::string& diameterKey) {
+    const bool r = d.userHas(radiusKey) || (!d.userHas(diameterKey) && d.has(radiusKey));
+    if (d.userHas(radiusKey) && d.userHas(diameterKey)) d.fail(diameterKey, "give " + radiusKey + " or " + diameterKey + ", not both");
+    return r ? d.number(radiusKey, particleRadius) : 0.5 * d.number(diameterKey, Range::between(2e-6, 0.02));
+}
+
+SizeDistribution readSize(const Dict& d) {
+    SizeDistribution s;
+    s.type = d.word("type", {"fixed", "table", "percentiles"});
+    if (s.type == "fixed") {
+        s.radii = {radiusOrDiameter(d, "radius", "diameter")};
+        s.massFractions = {1.0};
+    } else if (s.type == "table") {
+        if (d.userHas("radii") && d.userHas("diameters")) d.fail("diameters", "give radii or diameters, not both");
+        if (d.userHas("diameters")) {
+            for (double v : d.numbers("diameters", Range::between(2e-6, 0.02), 1)) s.radii.push_back(0.5 * v);
+        } else {
+            s.radii = d.numbers("radii", particleRadius, 1);
+        }
+        s.massFractions = d.numbers("massFractions", Range::fraction(), s.radii.size(), s.radii.size());
+        const double sum = std::accumulate(s.massFractions.begin(), s.massFractions.end(), 0.0);
+        if (std::abs(sum - 1.0) > 1e-6) d.fail("massFractions", "must sum to 1 (they sum to " + std::to_string(sum) + ")");
+    } else {
+        s.d10 = d.number("d10", Range::between(2e-6, 0.02));
+        s.d50 = d.number("d50", Range::between(2e-6, 0.02));
+        s.d90 = d.number("d90", Range::between(2e-6, 0.02));
+        if (!(s.d10 < s.d50 && s.d50 < s.d90)) d.fail("d50", "expected d10 < d50 < d90 (diameters in m)");
+    }
+    return s;
+}
+
+} // namespace
+
+DemSettings readDemSettings(const Dict& d) {
+    DemSettings s;
+    const Dict materials = d.sub("materials");
+    for (const auto& name : materials.keys()) s.materials[name] = readMaterial(materials.sub(name));
+    std::vector<std::string> materialNames;
+    for (const auto& [name, m] : s.materials) materialNames.push_back(name);
+    double total = 0;
+    for (const Dict& t : d.list("particleTypes")) {
+        ParticleType p;
+        p.name = t.text("name");
+        p.role = t.word("role", particleRoles());
+        p.material = t.word("material", materialNames);
+        p.massFraction = t.number("massFraction", Range{0.0, 1.0, true, false});
+        p.size = readSize(t.sub("size"));
+        total += p.massFraction;
+        for (const auto& other : s.types)
+            if (other.name == p.name) t.fail("name", "particle type '" + p.name + "' is defined twice");
+        s.types.push_back(p);
+    }
+    if (std::abs(total - 1.0) > 1e-6)
+        d.fail("particleTypes", "the massFraction of the particle types must sum to 1 (they sum to " +
+                                    std::to_string(total) + ")");
+    const Dict c = d.sub("contactModel");
+    s.contact.type = c.word("type", contactModels());
+    if (s.contact.type == "edinburgh") {
+        for (const char* k : {"loadingStiffness", "unloadingStiffness", "adhesionStiffness"})
+            s.contact.parameters[k] = c.number(k, Range::atLeast(0));
+        s.contact.parameters["overlapExponent"] = c.number("overlapExponent", Range::between(1.0, 3.0));
+        s.contact.parameters["adhesionExponent"] = c.number("adhesionExponent", Range::between(1.0, 20.0));
+        s.contact.parameters["pullOffForce"] = c.number("pullOffForce", Range::atLeast(0));
+        if (s.contact.parameters["unloadingStiffness"] < s.contact.parameters["loadingStiffness"])
+            c.fail("unloadingStiffness", "must be at least loadingStiffness (EEPA unloads along the stiffer branch)");
+    }
+    const Dict coh = d.sub("cohesion");
+    s.contact.cohesion = coh.word("type", {"none", "sjkr", "sjkr2"});
+    if (s.contact.cohesion != "none") s.contact.cohesionEnergyDensity = coh.number("energyDensity", Range::atLeast(0));
+    // Raw commands are checked by LIGGGHTS itself; only their form is checked here.
+    s.liggghtsCommands = d.texts("liggghts");
+    return s;
+}
+
+CompressionSettings readCompressionSettings(const Dict& d) {
+    CompressionSettings s;
+    s.dieSource = d.sub("die").word("source", {"geometry", "stl"});
+    const Dict fill = d.sub("fill");
+    if (fill.userHas("particleCount") && fill.userHas("mass")) fill.fail("mass", "give particleCount or mass, not both");
+    if (fill.userHas("mass"))
+        s.fillMass = fill.number("mass", Range::positive());
+    else
+        s.particleCount = fill.integer("particleCount", Range::between(1, 1e8));
+    s.packingSeed = fill.integer("packingSeed", Range::between(1, 2147483647));
+    const Dict punch = d.sub("punch");
+    s.punchVelocity = punch.number("velocity", Range::positive());
+    const Dict stop = punch.sub("stop");
+    s.stopType = stop.word("type", {"force", "displacement", "solidFraction"});
+    s.stopValue = stop.number("value", s.stopType == "solidFraction" ? Range{0.0, 1.0, true, true} : Range::positive());
+    s.holdTime = d.number("holdTime", Range::atLeast(0));
+    s.unloadingVelocity = d.sub("unloading").number("velocity", Range::positive());
+    s.ejectionVelocity = d.sub("ejection").number("velocity", Range::positive());
+    const Dict wall = d.sub("dieWall");
+    s.lubricated = wall.flag("lubricated");
+    s.wallFriction = wall.number("friction", Range::atLeast(0));
+    if (d.has("timeStep") && d.text("timeStep") != "auto") s.timeStep = d.number("timeStep", Range::positive());
+    return s;
+}
+
+} // namespace tabletsim::dem

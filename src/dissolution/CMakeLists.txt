@@ -1,0 +1,3 @@
+tabletsim_library(dissolution
+  SOURCES DissolutionSettings.cpp
+  DEPENDS tabletsim::core)

@@ -1,0 +1,3 @@
+tabletsim_library(lbm
+  SOURCES FluidSettings.cpp
+  DEPENDS tabletsim::core)
