@@ -1,0 +1,6 @@
+# Utilities: thin mains over the libraries, built into build/bin.
+add_executable(makeUspGeometry makeUspGeometry.cpp)
+target_link_libraries(makeUspGeometry PRIVATE tabletsim::geometry)
+
+add_executable(checkCase checkCase.cpp)
+target_link_libraries(checkCase PRIVATE tabletsim::geometry tabletsim::lbm tabletsim::dem tabletsim::dissolution)

@@ -6,6 +6,7 @@
 
 #include <mpi.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
@@ -132,8 +133,9 @@ int runApplication(int argc, char** argv, const ApplicationSpec& spec,
             return 0;
         }
         if (spec.banner) {
-            BannerInfo info{spec.name, {argv, argv + argc}, std::filesystem::absolute(app->runCase().root()).lexically_normal().string(),
-                            app->ranks()};
+            std::string casePath = std::filesystem::absolute(app->runCase().root()).lexically_normal().string();
+            if (casePath.size() > 1 && casePath.back() == '/') casePath.pop_back();
+            const BannerInfo info{spec.name, {argv, argv + argc}, casePath, app->ranks()};
             printBanner(info);
         }
         body(*app);

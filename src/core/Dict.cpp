@@ -180,6 +180,11 @@ YAML::Node Dict::require(const std::string& key, const std::string& expected) co
         const std::string hint = defaultsFile_.empty() ? "" : " (and no default in " + defaultsFile_ + ")";
         throw InputError(where() + ": error: missing key '" + path(key) + "': expected " + expected + hint);
     }
+    if (file == &defaultsFile_ && tracker_->reported.insert(path(key)).second) {
+        YAML::Emitter e;
+        e << YAML::Flow << node;
+        tracker_->fromDefaults.emplace_back(path(key), e.c_str());
+    }
     return node;
 }
 

@@ -82,6 +82,9 @@ public:
     std::string path(const std::string& key = {}) const;  // key path, e.g. "collision.type"
     const std::string& fileName() const { return file_; }
 
+    // Values taken from the defaults (key path, value as written there), in reading order.
+    const std::vector<std::pair<std::string, std::string>>& defaultsUsed() const { return tracker_->fromDefaults; }
+
     // The merged view (user over defaults) as YAML, for printing what a case runs with.
     YAML::Node merged() const;
 
@@ -89,6 +92,8 @@ private:
     struct Tracker {
         std::map<std::string, std::set<std::string>> accessed;  // key path -> keys read there
         std::vector<std::pair<std::string, YAML::Node>> maps;   // user maps handed out, by path
+        std::vector<std::pair<std::string, std::string>> fromDefaults;
+        std::set<std::string> reported;                         // key paths in fromDefaults
     };
     Dict(YAML::Node user, YAML::Node defaults, std::string file, std::string defaultsFile, std::string path,
          std::shared_ptr<Tracker> tracker);

@@ -1,3 +1,3 @@
 tabletsim_test(coreTests
-  SOURCES DictTest.cpp TimeNameTest.cpp
+  SOURCES DictTest.cpp TimeNameTest.cpp LogTest.cpp
   DEPENDS tabletsim::core)

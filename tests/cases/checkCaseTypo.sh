@@ -1,0 +1,30 @@
+#!/bin/bash
+# checkCase on a case with a misspelt key: exits non-zero, names file, line and the valid
+# keys, leaves the case unchanged, and answers in under 1 s (measured here, printed).
+set -u
+src=$1
+. "$src/etc/bashrc"
+export PATH="$2:$PATH"  # the build under test, wherever it is
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cp -r "$src/tutorials/quickstart" "$work/case"
+cd "$work/case" || exit 1
+fail() { echo "FAIL: $*"; exit 1; }
+
+checkCase > good.out 2>&1 || { cat good.out; fail "checkCase on the tutorial failed"; }
+sed -i 's/^rpm: 50/rmp: 50/' system/fluid.yaml
+line=$(grep -n '^rmp:' system/fluid.yaml | cut -d: -f1)
+before=$(find . -type f ! -name '*.out' -exec md5sum {} + | sort)
+start=$(date +%s.%N)
+checkCase > bad.out 2>&1
+rc=$?
+end=$(date +%s.%N)
+cat bad.out
+[ $rc -ne 0 ] || fail "checkCase exited 0 on a misspelt key"
+grep -q "system/fluid.yaml:$line:1: error: unknown key 'rmp'" bad.out || fail "no file:line for the misspelt key"
+grep -q "valid keys here:.*rpm" bad.out || fail "valid keys not listed"
+after=$(find . -type f ! -name '*.out' -exec md5sum {} + | sort)
+[ "$before" = "$after" ] || fail "checkCase changed the case"
+seconds=$(awk "BEGIN{print $end - $start}")
+echo "checkCase on the misspelt key took $seconds s"
+awk "BEGIN{exit !($seconds < 1.0)}" || fail "checkCase took $seconds s (limit 1 s)"

@@ -1,0 +1,30 @@
+#!/bin/bash
+# The quickstart tutorial copied out of the tree (as users copy tutorials) runs the same:
+# its Allrun finds RunFunctions through etc/bashrc, every log has the banner and ends in End,
+# a second Allrun skips the steps already done.
+set -u
+src=$1
+. "$src/etc/bashrc"
+export PATH="$2:$PATH"  # the build under test, wherever it is
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cp -r "$src/tutorials/quickstart" "$work/"
+cd "$work/quickstart" || exit 1
+fail() { echo "FAIL: $*"; exit 1; }
+
+./Allrun > allrun.out 2>&1 || { cat allrun.out; fail "Allrun failed"; }
+for log in log.makeUspGeometry log.checkCase; do
+  [ -f "$log" ] || fail "$log missing"
+  [ "$(tail -n 1 "$log")" = End ] || fail "$log does not end with End"
+  for field in Application Version Command Date Host Ranks Case Libraries; do
+    grep -q "^$field *: " "$log" || fail "$log: banner lacks $field"
+  done
+  grep -q "LIGGGHTS 3" "$log" || fail "$log: banner lacks the LIGGGHTS version"
+done
+for stl in vessel paddle die punch; do
+  [ -s "constant/geometry/$stl.stl" ] || fail "constant/geometry/$stl.stl missing"
+done
+grep -q "no errors" log.checkCase || fail "checkCase found errors"
+./Allrun > again.out 2>&1 || fail "second Allrun failed"
+[ "$(grep -c '^Skipping' again.out)" = 2 ] || { cat again.out; fail "second Allrun did not skip both steps"; }
+echo "quickstart copied to $work ran; second run skipped its steps"

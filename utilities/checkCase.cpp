@@ -1,0 +1,182 @@
+// checkCase: reads every dictionary and STL of a case, reports every error it finds (file,
+// line, key, valid choices), the defaults in use, and the derived numbers: geometry bounds,
+// lattice size, lattice units and memory. Computes nothing heavy: it runs in well under 1 s.
+#include "core/Application.h"
+#include "core/Control.h"
+#include "core/Decomposition.h"
+#include "core/Error.h"
+#include "core/Log.h"
+#include "dem/DemSettings.h"
+#include "dissolution/DissolutionSettings.h"
+#include "geometry/UspGeometry.h"
+#include "lbm/FluidSettings.h"
+
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <iomanip>
+#include <optional>
+#include <sstream>
+
+using namespace tabletsim;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CaseContents {
+    std::optional<UspDimensions> geometry;
+    std::optional<Control> control;
+    std::optional<lbm::FluidSettings> fluid;
+    std::optional<dem::DemSettings> dem;
+    std::optional<dem::CompressionSettings> compression;
+    std::optional<dissolution::DissolutionSettings> dissolution;
+    std::optional<Decomposition> decompose;
+    std::vector<std::string> warnings;
+};
+
+// Each dictionary's reader; a new dictionary is one line here.
+using Reader = std::function<void(const Dict&, CaseContents&)>;
+const std::vector<std::pair<std::string, Reader>>& readers() {
+    static const std::vector<std::pair<std::string, Reader>> r{
+        {"geometry", [](const Dict& d, CaseContents& c) { c.geometry = readUspDimensions(d, c.warnings); }},
+        {"control", [](const Dict& d, CaseContents& c) { c.control = readControl(d); }},
+        {"fluid", [](const Dict& d, CaseContents& c) { c.fluid = lbm::readFluidSettings(d); }},
+        {"dem", [](const Dict& d, CaseContents& c) { c.dem = dem::readDemSettings(d); }},
+        {"compression", [](const Dict& d, CaseContents& c) { c.compression = dem::readCompressionSettings(d); }},
+        {"dissolution", [](const Dict& d, CaseContents& c) { c.dissolution = dissolution::readDissolutionSettings(d); }},
+        {"decompose", [](const Dict& d, CaseContents& c) { c.decompose = readDecomposition(d); }},
+    };
+    return r;
+}
+
+std::string bytes(double b) {
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(1);
+    if (b >= 1e9) s << b / 1e9 << " GB";
+    else if (b >= 1e6) s << b / 1e6 << " MB";
+    else s << b / 1e3 << " kB";
+    return s.str();
+}
+
+void reportStl(const fs::path& file, std::ostream& o, int& errors) {
+    const std::string name = file.filename().string();
+    try {
+        const TriangleMesh mesh = readStl(file);
+        const Bounds b = mesh.bounds();
+        o << "  " << std::left << std::setw(12) << name << std::right << std::setw(8) << mesh.triangles.size()
+          << " triangles  x [" << b.min.x << ", " << b.max.x << "]  y [" << b.min.y << ", " << b.max.y << "]  z ["
+          << b.min.z << ", " << b.max.z << "] m";
+        // The vessel and paddle are voxelised and must be closed; die and punch are walls.
+        if (name == "vessel.stl" || name == "paddle.stl") {
+            const SurfaceCheck check = checkClosed(mesh, file.string());
+            o << "  closed, " << std::setprecision(4) << closedVolume(mesh) * 1e6 << " mL" << std::setprecision(6);
+            for (const auto& w : check.warnings) Log::warning(w);
+        }
+        o << '\n';
+    } catch (const Error& e) {
+        o << "  " << name << ": ERROR\n";
+        o << e.what() << "\n\n";
+        ++errors;
+    }
+}
+
+std::string caseName(const Case& c) {
+    std::string s = fs::absolute(c.root()).lexically_normal().string();
+    if (s.size() > 1 && s.back() == '/') s.pop_back();
+    return s;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    const ApplicationSpec spec{
+        .name = "checkCase",
+        .description =
+        "Checks a case: reads every dictionary in system/ (over the defaults in $TABLETSIM_DIR/etc) and every\n"
+        "STL in constant/geometry/, reports each error with file, line and valid choices, the defaults in use and\n"
+        "the derived numbers (geometry, lattice, memory). Exits non-zero when anything is wrong.",
+        .options = {{"dictionaries", "", "also print every dictionary as the applications see it (defaults filled in)"}}};
+    return runApplication(argc, argv, spec, [](Application& app) {
+        const Case& c = app.runCase();
+        auto& o = Log::out();
+        CaseContents contents;
+        int errors = 0;
+
+        o << "Dictionaries\n";
+        std::vector<std::pair<std::string, Dict>> read;
+        for (const auto& [name, reader] : readers()) {
+            const std::string shown = "system/" + name + ".yaml";
+            try {
+                const Dict d = c.dictionary(name);
+                reader(d, contents);
+                d.checkUnknown();
+                o << "  " << std::left << std::setw(26) << shown
+                  << (c.hasDictionary(name) ? "ok" : "absent: defaults of etc/" + name + ".yaml") << '\n';
+                read.emplace_back(name, d);
+            } catch (const InputError& e) {
+                o << "  " << std::left << std::setw(26) << shown << "ERROR\n";
+                o << e.what() << "\n\n";
+                ++errors;
+            }
+        }
+        if (contents.decompose && app.parallel()) checkRanks(*contents.decompose, app.ranks(), c.dictionary("decompose"));
+
+        o << "\nDefaults in use (from " << etcDir().string() << ")\n";
+        for (const auto& [name, d] : read) {
+            if (!c.hasDictionary(name)) continue;  // absent: all of etc/<name>.yaml
+            std::string line;
+            for (const auto& [key, value] : d.defaultsUsed()) line += (line.empty() ? "" : ", ") + key + " = " + value;
+            if (!line.empty()) o << "  " << name << ": " << line << '\n';
+        }
+        if (app.has("dictionaries"))
+            for (const auto& [name, d] : read) o << "\n# " << name << ".yaml\n" << d.merged() << '\n';
+
+        o << "\nGeometry (constant/geometry)\n";
+        const fs::path geometryDir = c.constant("geometry");
+        if (fs::is_directory(geometryDir)) {
+            std::vector<fs::path> stls;
+            for (const auto& e : fs::directory_iterator(geometryDir))
+                if (e.path().extension() == ".stl") stls.push_back(e.path());
+            std::sort(stls.begin(), stls.end());
+            for (const auto& f : stls) reportStl(f, o, errors);
+            if (stls.empty()) o << "  no STL files (makeUspGeometry writes them)\n";
+        } else {
+            o << "  no constant/geometry/ yet (makeUspGeometry writes it)\n";
+        }
+
+        for (const auto& w : contents.warnings) Log::warning(w);
+
+        if (contents.geometry && contents.fluid) {
+            const UspDimensions& g = *contents.geometry;
+            const lbm::FluidSettings& f = *contents.fluid;
+            const lbm::LatticeUnits u = lbm::latticeUnits(f, g.vesselDiameter, 0.5 * g.topChord);
+            const double h = fillHeight(g);
+            // One wall cell around the vessel; the liquid surface closes the box at the top.
+            const long nxy = std::lround(std::ceil(g.vesselDiameter / u.dx)) + 2;
+            const long nz = std::lround(std::ceil(h / u.dx)) + 1;
+            const double cells = double(nxy) * nxy * nz;
+            const double liquidCells = g.fillVolume / (u.dx * u.dx * u.dx);
+            const int precision = f.doublePrecision ? 8 : 4;
+            // No concentration lattice without something that dissolves.
+            bool concentration = false;
+            if (contents.dem)
+                for (const auto& t : contents.dem->types) concentration |= t.role == "api" || t.role == "solubleExcipient";
+            // D3Q19 populations in place + solid fraction (+ D3Q7 concentration when dissolving).
+            const double perCell = 19.0 * precision + 4.0 + (concentration ? 7.0 * precision : 0.0);
+            o << "\nLattice\n" << std::setprecision(4)
+              << "  dx = " << u.dx * 1e3 << " mm, box " << nxy << " x " << nxy << " x " << nz << " = " << cells
+              << " cells (" << liquidCells << " in the liquid)\n"
+              << "  tip speed " << u.tipSpeed << " m/s at " << f.rpm << " rpm, dt = " << u.dt << " s, "
+              << u.stepsPerRevolution << " steps per revolution\n"
+              << "  tau - 1/2 = " << u.tau - 0.5 << ", Ma = " << u.mach << ", cell Reynolds number " << u.cellReynolds
+              << "\n  collision " << f.collision << (f.les ? " + Smagorinsky LES" : "") << ", "
+              << (f.doublePrecision ? "fp64" : "fp32") << "\n"
+              << "  memory: " << perCell << " bytes per cell" << (concentration ? " (flow + concentration)" : "")
+              << " -> " << bytes(perCell * cells) << '\n';
+        }
+        if (errors > 0)
+            throw InputError(std::to_string(errors) + " error" + (errors > 1 ? "s" : "") +
+                             " in the case (see above); nothing was changed");
+        o << "\nCase " << caseName(c) << ": no errors\n";
+    });
+}
