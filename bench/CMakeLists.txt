@@ -1,1 +1,5 @@
 # Benchmarks: built into build/bin, run by hand (not timed tests); results in docs/.
+
+# Voxelisation of the USP vessel at 0.5 mm (-quick: 1 mm); OMP_NUM_THREADS honoured.
+add_executable(voxeliseVessel voxeliseVessel.cpp)
+target_link_libraries(voxeliseVessel PRIVATE tabletsim::geometry)

@@ -69,7 +69,9 @@ void reportStl(const fs::path& file, std::ostream& o, int& errors) {
         // The vessel and paddle are voxelised and must be closed; die and punch are walls.
         if (name == "vessel.stl" || name == "paddle.stl") {
             const SurfaceCheck check = checkClosed(mesh, file.string());
-            o << "  closed, " << std::setprecision(4) << closedVolume(mesh) * 1e6 << " mL" << std::setprecision(6);
+            o << "  closed";
+            // The paddle's blade and shaft are overlapping shells: only the vessel's volume means much.
+            if (name == "vessel.stl") o << ", " << std::setprecision(5) << closedVolume(mesh) * 1e6 << " mL" << std::setprecision(6);
             for (const auto& w : check.warnings) Log::warning(w);
         }
         o << '\n';

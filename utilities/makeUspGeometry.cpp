@@ -68,8 +68,11 @@ int main(int argc, char** argv) {
             o << std::left << std::setw(12) << out.file << std::right << std::setw(8) << out.mesh.triangles.size()
               << " triangles, bounds (" << b.min.x << " " << b.min.y << " " << b.min.z << ") (" << b.max.x << " "
               << b.max.y << " " << b.max.z << ") m"
-              << (out.closed ? ", closed, volume " + std::to_string(closedVolume(out.mesh) * 1e6) + " mL" : "") << '\n';
+              << (out.closed ? ", closed" : "") << '\n';
         }
+        // The paddle's shells overlap: its volume is the analytic union, not the shells' sum.
+        o << "\nVessel volume " << closedVolume(outputs[0].mesh) * 1e6 << " mL (faceted), paddle "
+          << paddleVolume(dims) * 1e6 << " mL\n";
         if (app.dryRun()) {
             o << "\n-dry-run: nothing written\n";
             return;

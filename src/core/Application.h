@@ -21,8 +21,8 @@ struct Option {
 struct ApplicationSpec {
     std::string name;
     std::string description;
-    std::vector<Option> options;        // beyond the common ones
-    std::string positional;             // e.g. "REF.csv TEST.csv..."; empty: none accepted
+    std::vector<Option> options{};      // beyond the common ones
+    std::string positional{};           // e.g. "REF.csv TEST.csv..."; empty: none accepted
     bool needsMpi = false;              // LIGGGHTS and the solvers need a communicator
     bool banner = true;
 };

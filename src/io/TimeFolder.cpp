@@ -95,6 +95,7 @@ fs::path TimeFolderWriter::commit(TimeInfo info) {
         const fs::path old = parent_ / (name_ + ".old.tmp");
         fs::remove_all(old);
         fs::rename(final, old);
+        faultPoint("timeFolder.betweenRenames");
         fs::rename(tmp_, final);
         fs::remove_all(old);
     } else {
@@ -107,6 +108,15 @@ fs::path TimeFolderWriter::commit(TimeInfo info) {
 std::vector<TimeEntry> listTimes(const fs::path& parent) {
     std::vector<TimeEntry> out;
     if (!fs::is_directory(parent)) return out;
+    // A run killed between the two renames of a rewrite left the complete old folder as
+    // <t>.old.tmp and no <t>: put it back.
+    for (const auto& e : fs::directory_iterator(parent)) {
+        const std::string n = e.path().filename().string();
+        if (n.size() > 8 && n.ends_with(".old.tmp") && fs::exists(e.path() / "time.yaml")) {
+            const fs::path original = parent / n.substr(0, n.size() - 8);
+            if (!fs::exists(original)) fs::rename(e.path(), original);
+        }
+    }
     for (const auto& e : fs::directory_iterator(parent)) {
         if (!e.is_directory()) continue;
         const auto t = parseTimeName(e.path().filename().string());

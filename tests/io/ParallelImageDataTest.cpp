@@ -1,0 +1,85 @@
+// The collective .pvti writer under real MPI: run directly (1 rank) and by ctest under mpiexec
+// with 2 ranks (tests/io/CMakeLists.txt).
+#include "io/VtkWriters.h"
+
+#include "TempDir.h"
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkXMLPImageDataReader.h>
+
+#include <unistd.h>
+
+using namespace tabletsim::io;
+
+namespace {
+
+// MPI_Init before the first test and MPI_Finalize after the last, with gtest_main's main.
+class MpiEnvironment : public ::testing::Environment {
+public:
+    void SetUp() override { MPI_Init(nullptr, nullptr); }
+    void TearDown() override { MPI_Finalize(); }
+};
+[[maybe_unused]] auto* const mpiEnvironment =
+    ::testing::AddGlobalTestEnvironment(new MpiEnvironment);
+
+double solidFraction(int i, int j, int k) { return 0.001 * i + 0.01 * j + 0.1 * k; }
+
+} // namespace
+
+TEST(ParallelImageData, EveryRankWritesItsSlabAndRankZeroTheSummary)
+{
+    int rank = 0;
+    int size = 1;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+
+    // One folder for all ranks: named after rank 0's pid.
+    int pid = static_cast<int>(::getpid());
+    MPI_Bcast(&pid, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("tabletsim-io-mpi-" + std::to_string(pid));
+    if (rank == 0)
+        std::filesystem::create_directories(dir);
+    MPI_Barrier(MPI_COMM_WORLD);
+
+    // Slabs along z, 2 cells per rank.
+    const ImageGrid whole{{0.0, 0.0, 0.0}, 1e-3, {3, 2, 2 * size}};
+    const CellBox local{{0, 0, 2 * rank}, {3, 2, 2 * rank + 2}};
+    std::vector<double> phi;
+    for (int k = local.lo[2]; k < local.hi[2]; ++k)
+        for (int j = 0; j < 2; ++j)
+            for (int i = 0; i < 3; ++i)
+                phi.push_back(solidFraction(i, j, k));
+    const std::vector<CellField> fields{{"solidFraction [-]", 1, phi.data()}};
+    const auto pvti = dir / "solid.pvti";
+    writeImageData(MPI_COMM_WORLD, pvti, whole, local, fields);
+
+    if (rank == 0) {
+        vtkNew<vtkXMLPImageDataReader> reader;
+        reader->SetFileName(pvti.c_str());
+        reader->Update();
+        vtkImageData* image = reader->GetOutput();
+        EXPECT_EQ(image->GetNumberOfCells(), 3 * 2 * 2 * size);
+        vtkDataArray* a = image->GetCellData()->GetArray("solidFraction [-]");
+        ASSERT_NE(a, nullptr);
+        for (int k = 0; k < 2 * size; ++k)
+            for (int j = 0; j < 2; ++j)
+                for (int i = 0; i < 3; ++i)
+                    EXPECT_EQ(a->GetComponent(i + 3 * (j + 2 * k), 0), solidFraction(i, j, k));
+    }
+
+    // A rank with a bad box makes every rank throw, none hangs.
+    CellBox bad = local;
+    if (rank == size - 1)
+        bad.hi[0] = 99;
+    EXPECT_THROW(writeImageData(MPI_COMM_WORLD, dir / "bad.pvti", whole, bad, fields),
+                 tabletsim::Error);
+    EXPECT_FALSE(std::filesystem::exists(dir / "bad.pvti"));
+
+    MPI_Barrier(MPI_COMM_WORLD);
+    if (rank == 0)
+        std::filesystem::remove_all(dir);
+}
