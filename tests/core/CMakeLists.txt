@@ -1,3 +1,3 @@
 tabletsim_test(coreTests
-  SOURCES DictTest.cpp TimeNameTest.cpp LogTest.cpp
+  SOURCES DictTest.cpp TimeNameTest.cpp LogTest.cpp TimeLoopTest.cpp
   DEPENDS tabletsim::core)

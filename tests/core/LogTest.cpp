@@ -58,3 +58,22 @@ TEST(Log, ClockFormat) {
     EXPECT_EQ(formatClock(3723), "01:02:03");
     EXPECT_EQ(formatClock(-1), "--:--:--");
 }
+
+TEST(Log, BannerProgressAndEndInOneLog) {
+    CaptureCout capture;
+    printBanner({"spinUpFlow", {"spinUpFlow", "-case", "c"}, "/tmp/c", 2});
+    Progress progress(1.0, 0.0, 0.01);
+    for (int step = 1; step <= 5; ++step) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(12));
+        progress.update(0.1 * step, step);
+    }
+    Log::end();
+    const std::string out = capture.text.str();
+    for (const char* field : {"Application   : spinUpFlow", "Version       : ", "(git ", "Command       : spinUpFlow -case c",
+                              "Date          : ", "Host          : ", "Ranks         : 2", "Case          : /tmp/c",
+                              "Libraries     : LIGGGHTS ", "VTK 9", "yaml-cpp 0.7", "MPI"})
+        EXPECT_NE(out.find(field), std::string::npos) << field << "\n" << out;
+    EXPECT_NE(out.find("Time = "), std::string::npos) << out;
+    EXPECT_NE(out.find(" steps/s"), std::string::npos) << out;
+    EXPECT_EQ(out.substr(out.size() - 4), "End\n");
+}
