@@ -27,4 +27,10 @@ done
 grep -q "no errors" log.checkCase || fail "checkCase found errors"
 ./Allrun > again.out 2>&1 || fail "second Allrun failed"
 [ "$(grep -c '^Skipping' again.out)" = 2 ] || { cat again.out; fail "second Allrun did not skip both steps"; }
+# runParallel takes the ranks from system/decompose.yaml and runs under mpirun -parallel.
+sed -i 's/^numberOfRanks: 1/numberOfRanks: 2/' system/decompose.yaml
+( . "$TABLETSIM_DIR/etc/RunFunctions"; OMP_NUM_THREADS=1 runParallel -suffix parallel checkCase ) > parallel.out 2>&1 ||
+  { cat parallel.out log.checkCase.parallel; fail "runParallel checkCase failed"; }
+grep -q "^Ranks *: 2" log.checkCase.parallel || fail "runParallel did not run 2 ranks"
+[ "$(tail -n 1 log.checkCase.parallel)" = End ] || fail "log.checkCase.parallel does not end with End"
 echo "quickstart copied to $work ran; second run skipped its steps"
