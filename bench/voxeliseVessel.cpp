@@ -37,7 +37,8 @@ int main(int argc, char** argv) {
     double dx = 0.5e-3;
     for (int a = 1; a < argc; ++a) {
         const std::string arg = argv[a];
-        if (arg == "-quick") dx = 1e-3;
+        if (arg == "-quick")
+            dx = 1e-3;
         else if (arg == "-help") {
             usage(argv[0]);
             return 0;
@@ -48,7 +49,7 @@ int main(int argc, char** argv) {
         }
     }
 
-    const UspDimensions dims;  // USP nominal, as etc/geometry.yaml
+    const UspDimensions dims; // USP nominal, as etc/geometry.yaml
     const TriangleMesh vessel = vesselMesh(dims);
     const TriangleMesh paddle = paddleMesh(dims);
     const double R = dims.vesselRadius();

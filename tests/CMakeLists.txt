@@ -4,6 +4,8 @@ function(tabletsim_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} GTest::gtest_main)
+  # Shared helpers: tests/support/TestSupport.h.
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   target_compile_definitions(${name} PRIVATE TABLETSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                              TABLETSIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
@@ -14,3 +16,4 @@ add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(io)
 add_subdirectory(cases)
+add_subdirectory(lbm)

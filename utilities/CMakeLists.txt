@@ -4,3 +4,4 @@ target_link_libraries(makeUspGeometry PRIVATE tabletsim::geometry)
 
 add_executable(checkCase checkCase.cpp)
 target_link_libraries(checkCase PRIVATE tabletsim::geometry tabletsim::lbm tabletsim::dem tabletsim::dissolution)
+

@@ -43,7 +43,8 @@ const std::vector<std::pair<std::string, Reader>>& readers() {
         {"fluid", [](const Dict& d, CaseContents& c) { c.fluid = lbm::readFluidSettings(d); }},
         {"dem", [](const Dict& d, CaseContents& c) { c.dem = dem::readDemSettings(d); }},
         {"compression", [](const Dict& d, CaseContents& c) { c.compression = dem::readCompressionSettings(d); }},
-        {"dissolution", [](const Dict& d, CaseContents& c) { c.dissolution = dissolution::readDissolutionSettings(d); }},
+        {"dissolution",
+         [](const Dict& d, CaseContents& c) { c.dissolution = dissolution::readDissolutionSettings(d); }},
         {"decompose", [](const Dict& d, CaseContents& c) { c.decompose = readDecomposition(d); }},
     };
     return r;
@@ -52,9 +53,12 @@ const std::vector<std::pair<std::string, Reader>>& readers() {
 std::string bytes(double b) {
     std::ostringstream s;
     s << std::fixed << std::setprecision(1);
-    if (b >= 1e9) s << b / 1e9 << " GB";
-    else if (b >= 1e6) s << b / 1e6 << " MB";
-    else s << b / 1e3 << " kB";
+    if (b >= 1e9)
+        s << b / 1e9 << " GB";
+    else if (b >= 1e6)
+        s << b / 1e6 << " MB";
+    else
+        s << b / 1e3 << " kB";
     return s.str();
 }
 
@@ -71,7 +75,8 @@ void reportStl(const fs::path& file, std::ostream& o, int& errors) {
             const SurfaceCheck check = checkClosed(mesh, file.string());
             o << "  closed";
             // The paddle's blade and shaft are overlapping shells: only the vessel's volume means much.
-            if (name == "vessel.stl") o << ", " << std::setprecision(5) << closedVolume(mesh) * 1e6 << " mL" << std::setprecision(6);
+            if (name == "vessel.stl")
+                o << ", " << std::setprecision(5) << closedVolume(mesh) * 1e6 << " mL" << std::setprecision(6);
             for (const auto& w : check.warnings) Log::warning(w);
         }
         o << '\n';
@@ -94,10 +99,11 @@ int main(int argc, char** argv) {
     const ApplicationSpec spec{
         .name = "checkCase",
         .description =
-        "Checks a case: reads every dictionary in system/ (over the defaults in $TABLETSIM_DIR/etc) and every\n"
-        "STL in constant/geometry/, reports each error with file, line and valid choices, the defaults in use and\n"
-        "the derived numbers (geometry, lattice, memory). Exits non-zero when anything is wrong.",
-        .options = {{"dictionaries", "", "also print every dictionary as the applications see it (defaults filled in)"}}};
+            "Checks a case: reads every dictionary in system/ (over the defaults in $TABLETSIM_DIR/etc) and every\n"
+            "STL in constant/geometry/, reports each error with file, line and valid choices, the defaults in use and\n"
+            "the derived numbers (geometry, lattice, memory). Exits non-zero when anything is wrong.",
+        .options = {
+            {"dictionaries", "", "also print every dictionary as the applications see it (defaults filled in)"}}};
     return runApplication(argc, argv, spec, [](Application& app) {
         const Case& c = app.runCase();
         auto& o = Log::out();
@@ -121,11 +127,12 @@ int main(int argc, char** argv) {
                 ++errors;
             }
         }
-        if (contents.decompose && app.parallel()) checkRanks(*contents.decompose, app.ranks(), c.dictionary("decompose"));
+        if (contents.decompose && app.parallel())
+            checkRanks(*contents.decompose, app.ranks(), c.dictionary("decompose"));
 
         o << "\nDefaults in use (from " << etcDir().string() << ")\n";
         for (const auto& [name, d] : read) {
-            if (!c.hasDictionary(name)) continue;  // absent: all of etc/<name>.yaml
+            if (!c.hasDictionary(name)) continue; // absent: all of etc/<name>.yaml
             std::string line;
             for (const auto& [key, value] : d.defaultsUsed()) line += (line.empty() ? "" : ", ") + key + " = " + value;
             if (!line.empty()) o << "  " << name << ": " << line << '\n';
@@ -162,12 +169,13 @@ int main(int argc, char** argv) {
             // No concentration lattice without something that dissolves.
             bool concentration = false;
             if (contents.dem)
-                for (const auto& t : contents.dem->types) concentration |= t.role == "api" || t.role == "solubleExcipient";
+                for (const auto& t : contents.dem->types)
+                    concentration |= t.role == "api" || t.role == "solubleExcipient";
             // D3Q19 populations in place + solid fraction (+ D3Q7 concentration when dissolving).
             const double perCell = 19.0 * precision + 4.0 + (concentration ? 7.0 * precision : 0.0);
-            o << "\nLattice\n" << std::setprecision(4)
-              << "  dx = " << u.dx * 1e3 << " mm, box " << nxy << " x " << nxy << " x " << nz << " = " << cells
-              << " cells (" << liquidCells << " in the liquid)\n"
+            o << "\nLattice\n"
+              << std::setprecision(4) << "  dx = " << u.dx * 1e3 << " mm, box " << nxy << " x " << nxy << " x " << nz
+              << " = " << cells << " cells (" << liquidCells << " in the liquid)\n"
               << "  tip speed " << u.tipSpeed << " m/s at " << f.rpm << " rpm, dt = " << u.dt << " s, "
               << u.stepsPerRevolution << " steps per revolution\n"
               << "  tau - 1/2 = " << u.tau - 0.5 << ", Ma = " << u.mach << ", cell Reynolds number " << u.cellReynolds

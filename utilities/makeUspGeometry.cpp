@@ -24,9 +24,10 @@ int main(int argc, char** argv) {
     const ApplicationSpec spec{
         .name = "makeUspGeometry",
         .description =
-        "Writes constant/geometry/{vessel,paddle,die,punch}.stl from the USP <711> Apparatus 2 dimensions in\n"
-        "system/geometry.yaml (defaults: $TABLETSIM_DIR/etc/geometry.yaml), checking each against its tolerance.",
-        .options = {{"ascii", "", "write every STL as ASCII (default: binary vessel and paddle, ASCII die and punch)"}}};
+            "Writes constant/geometry/{vessel,paddle,die,punch}.stl from the USP <711> Apparatus 2 dimensions in\n"
+            "system/geometry.yaml (defaults: $TABLETSIM_DIR/etc/geometry.yaml), checking each against its tolerance.",
+        .options = {
+            {"ascii", "", "write every STL as ASCII (default: binary vessel and paddle, ASCII die and punch)"}}};
     return runApplication(argc, argv, spec, [](Application& app) {
         const Case& c = app.runCase();
         const Dict geometry = c.dictionary("geometry");
@@ -37,8 +38,8 @@ int main(int argc, char** argv) {
 
         const double h = fillHeight(dims);
         auto& o = Log::out();
-        o << "Vessel: inner diameter " << mm(dims.vesselDiameter) << ", height " << mm(dims.vesselHeight)
-          << ", fill " << dims.fillVolume * 1e6 << " mL to " << mm(h) << " above the inside bottom\n"
+        o << "Vessel: inner diameter " << mm(dims.vesselDiameter) << ", height " << mm(dims.vesselHeight) << ", fill "
+          << dims.fillVolume * 1e6 << " mL to " << mm(h) << " above the inside bottom\n"
           << "Paddle: blade " << mm(dims.topChord) << " / " << mm(dims.bottomChord) << " wide, " << mm(dims.bladeHeight)
           << " high (vertical sides " << mm(dims.bladeSideLength()) << "), bottom " << mm(dims.bladeClearance)
           << " above the vessel bottom; shaft " << mm(dims.shaftDiameter) << "\n"
@@ -67,8 +68,7 @@ int main(int argc, char** argv) {
             const Bounds b = out.mesh.bounds();
             o << std::left << std::setw(12) << out.file << std::right << std::setw(8) << out.mesh.triangles.size()
               << " triangles, bounds (" << b.min.x << " " << b.min.y << " " << b.min.z << ") (" << b.max.x << " "
-              << b.max.y << " " << b.max.z << ") m"
-              << (out.closed ? ", closed" : "") << '\n';
+              << b.max.y << " " << b.max.z << ") m" << (out.closed ? ", closed" : "") << '\n';
         }
         // The paddle's shells overlap: its volume is the analytic union, not the shells' sum.
         o << "\nVessel volume " << closedVolume(outputs[0].mesh) * 1e6 << " mL (faceted), paddle "

@@ -113,7 +113,8 @@ std::optional<double> Application::number(const std::string& option) const {
 
 void Application::printUsage() const {
     std::cout << "Usage: " << spec_.name << " [OPTIONS]" << (spec_.positional.empty() ? "" : " " + spec_.positional)
-              << "\n\n" << spec_.description << "\n\nOptions:\n";
+              << "\n\n"
+              << spec_.description << "\n\nOptions:\n";
     std::vector<Option> all = spec_.options;
     all.insert(all.end(), commonOptions().begin(), commonOptions().end());
     for (const auto& o : all) {
@@ -123,8 +124,7 @@ void Application::printUsage() const {
     std::cout << "\ntabletsim " << TABLETSIM_VERSION << '\n';
 }
 
-int runApplication(int argc, char** argv, const ApplicationSpec& spec,
-                   const std::function<void(Application&)>& body) {
+int runApplication(int argc, char** argv, const ApplicationSpec& spec, const std::function<void(Application&)>& body) {
     std::unique_ptr<Application> app;
     try {
         app = std::make_unique<Application>(argc, argv, spec);

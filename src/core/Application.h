@@ -13,17 +13,17 @@
 namespace tabletsim {
 
 struct Option {
-    std::string name;      // without the dash
-    std::string argument;  // empty: a switch; else the value's name for -help, e.g. "TIME"
+    std::string name;     // without the dash
+    std::string argument; // empty: a switch; else the value's name for -help, e.g. "TIME"
     std::string help;
 };
 
 struct ApplicationSpec {
     std::string name;
     std::string description;
-    std::vector<Option> options{};      // beyond the common ones
-    std::string positional{};           // e.g. "REF.csv TEST.csv..."; empty: none accepted
-    bool needsMpi = false;              // LIGGGHTS and the solvers need a communicator
+    std::vector<Option> options{}; // beyond the common ones
+    std::string positional{};      // e.g. "REF.csv TEST.csv..."; empty: none accepted
+    bool needsMpi = false;         // LIGGGHTS and the solvers need a communicator
     bool banner = true;
 };
 

@@ -18,8 +18,8 @@ public:
     explicit Case(std::filesystem::path root);
 
     const std::filesystem::path& root() const { return root_; }
-    std::filesystem::path system(const std::string& name) const;  // system/<name>.yaml
-    std::filesystem::path defaults(const std::string& name) const;  // etc/<name>.yaml
+    std::filesystem::path system(const std::string& name) const;   // system/<name>.yaml
+    std::filesystem::path defaults(const std::string& name) const; // etc/<name>.yaml
     std::filesystem::path constant(const std::string& relative) const;
     std::filesystem::path postProcessing(const std::string& tool) const;
 

@@ -39,9 +39,9 @@ FunctionObject readFunction(const std::string& name, const Dict& d) {
 Control readControl(const Dict& d) {
     Control c;
     const std::string from = d.word("startFrom", {"latestTime", "startTime", "firstTime"});
-    c.startFrom = from == "latestTime" ? StartFrom::latestTime
-                : from == "startTime"  ? StartFrom::startTime
-                                       : StartFrom::firstTime;
+    c.startFrom = from == "latestTime"  ? StartFrom::latestTime
+                  : from == "startTime" ? StartFrom::startTime
+                                        : StartFrom::firstTime;
     c.startTime = d.number("startTime", Range::atLeast(0));
     c.maxClockTime = d.number("maxClockTime", Range::atLeast(0));
     c.progressInterval = d.number("progressInterval", Range::above(0));

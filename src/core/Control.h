@@ -13,22 +13,22 @@ namespace tabletsim {
 enum class StartFrom { latestTime, startTime, firstTime };
 
 struct StageControl {
-    double endTime = 0;        // s
-    double writeInterval = 0;  // s
+    double endTime = 0;       // s
+    double writeInterval = 0; // s
 };
 
 struct FunctionObject {
     std::string name;
-    std::string type;  // probes | samplingZone | torque
-    std::map<std::string, std::array<double, 3>> points;  // probes: named points (m)
-    std::vector<std::string> fields;                       // probes: what to sample
-    double writeInterval = 0;                              // s; 0: every step that writes
+    std::string type;                                    // probes | samplingZone | torque
+    std::map<std::string, std::array<double, 3>> points; // probes: named points (m)
+    std::vector<std::string> fields;                     // probes: what to sample
+    double writeInterval = 0;                            // s; 0: every step that writes
 };
 
 struct Control {
     StartFrom startFrom = StartFrom::latestTime;
     double startTime = 0;
-    double maxClockTime = 0;  // s; 0: none
+    double maxClockTime = 0; // s; 0: none
     double progressInterval = 10;
     bool binaryVtk = true;
     StageControl spinUp, dissolution;

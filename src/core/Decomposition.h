@@ -9,8 +9,8 @@ namespace tabletsim {
 
 struct Decomposition {
     int numberOfRanks = 1;
-    std::string method = "slabs";  // slabs | blocks
-    int direction = 2;             // slabs: 0 = x, 1 = y, 2 = z
+    std::string method = "slabs"; // slabs | blocks
+    int direction = 2;            // slabs: 0 = x, 1 = y, 2 = z
     std::array<int, 3> blocks{1, 1, 1};
 };
 

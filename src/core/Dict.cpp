@@ -49,8 +49,8 @@ void checkFormat(const YAML::Node& root, const std::string& name) {
     try {
         v = f.as<int>();
     } catch (const YAML::Exception&) {
-        throw InputError(location(name, f.Mark()) + ": error: key 'format': expected an integer, got '" +
-                         f.Scalar() + "' (this version reads format: 1)");
+        throw InputError(location(name, f.Mark()) + ": error: key 'format': expected an integer, got '" + f.Scalar() +
+                         "' (this version reads format: 1)");
     }
     if (v != 1)
         throw InputError(location(name, f.Mark()) + ": error: key 'format': " + std::to_string(v) +
@@ -93,7 +93,7 @@ Dict::Dict(YAML::Node user, YAML::Node defaults, std::string file, std::string d
     : user_(std::move(user)), defaults_(std::move(defaults)), file_(std::move(file)),
       defaultsFile_(std::move(defaultsFile)), path_(std::move(path)), tracker_(std::move(tracker)) {
     if (user_.IsDefined() && user_.IsMap()) tracker_->maps.emplace_back(path_, user_);
-    tracker_->accessed[path_];  // this level exists even if nothing is read
+    tracker_->accessed[path_]; // this level exists even if nothing is read
 }
 
 Dict Dict::parse(const std::string& text, const std::string& name, const std::string& defaultsText,
@@ -132,9 +132,13 @@ std::pair<YAML::Node, const std::string*> Dict::lookup(const std::string& key) c
     return {YAML::Node(), nullptr};
 }
 
-void Dict::touch(const std::string& key) const { tracker_->accessed[path_].insert(key); }
+void Dict::touch(const std::string& key) const {
+    tracker_->accessed[path_].insert(key);
+}
 
-void Dict::accept(const std::string& key) const { touch(key); }
+void Dict::accept(const std::string& key) const {
+    touch(key);
+}
 
 bool Dict::has(const std::string& key) const {
     touch(key);
@@ -205,8 +209,7 @@ double Dict::number(const std::string& key, const Range& range) const {
 long long Dict::integer(const std::string& key, const Range& range) const {
     const YAML::Node n = require(key, "an integer");
     long long v = 0;
-    if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v))
-        fail(key, "expected an integer, got " + nodeText(n));
+    if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v)) fail(key, "expected an integer, got " + nodeText(n));
     if (!range.contains(static_cast<double>(v)))
         fail(key, "value " + std::to_string(v) + " is out of range: expected " + range.describe());
     return v;
@@ -215,8 +218,7 @@ long long Dict::integer(const std::string& key, const Range& range) const {
 bool Dict::flag(const std::string& key) const {
     const YAML::Node n = require(key, "true or false");
     bool v = false;
-    if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v))
-        fail(key, "expected true or false, got " + nodeText(n));
+    if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) fail(key, "expected true or false, got " + nodeText(n));
     return v;
 }
 
@@ -255,8 +257,9 @@ std::vector<std::string> Dict::words(const std::string& key, const std::vector<s
     for (std::size_t i = 0; i < n.size(); ++i) {
         const YAML::Node e = n[i];
         if (!e.IsScalar() || std::find(choices.begin(), choices.end(), e.Scalar()) == choices.end())
-            failAt(e, *file, key, "entry " + std::to_string(i + 1) + ": unknown name " + nodeText(e) +
-                                      "; valid choices: " + joined(choices));
+            failAt(e, *file, key,
+                   "entry " + std::to_string(i + 1) + ": unknown name " + nodeText(e) +
+                       "; valid choices: " + joined(choices));
         out.push_back(e.Scalar());
     }
     return out;

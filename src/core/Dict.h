@@ -42,8 +42,8 @@ public:
     static Dict parse(const std::string& text, const std::string& name, const std::string& defaultsText = {},
                       const std::string& defaultsName = {});
 
-    bool has(const std::string& key) const;  // in the user's file or the defaults
-    bool userHas(const std::string& key) const;  // in the user's file only
+    bool has(const std::string& key) const;     // in the user's file or the defaults
+    bool userHas(const std::string& key) const; // in the user's file only
 
     double number(const std::string& key, const Range& range = {}) const;
     long long integer(const std::string& key, const Range& range = {}) const;
@@ -51,7 +51,7 @@ public:
     std::string text(const std::string& key) const;
     // A name that must be one of `choices`; the message lists them.
     std::string word(const std::string& key, const std::vector<std::string>& choices) const;
-    std::vector<std::string> texts(const std::string& key) const;  // a list of text values
+    std::vector<std::string> texts(const std::string& key) const; // a list of text values
     // A list of names, each one of `choices`.
     std::vector<std::string> words(const std::string& key, const std::vector<std::string>& choices) const;
     std::vector<double> numbers(const std::string& key, const Range& range = {}, std::size_t minCount = 0,
@@ -79,7 +79,7 @@ public:
     [[noreturn]] void fail(const std::string& key, const std::string& what) const;
     // Where this dictionary or one of its keys is: "system/fluid.yaml:4:3".
     std::string where(const std::string& key = {}) const;
-    std::string path(const std::string& key = {}) const;  // key path, e.g. "collision.type"
+    std::string path(const std::string& key = {}) const; // key path, e.g. "collision.type"
     const std::string& fileName() const { return file_; }
 
     // Values taken from the defaults (key path, value as written there), in reading order.
@@ -90,10 +90,10 @@ public:
 
 private:
     struct Tracker {
-        std::map<std::string, std::set<std::string>> accessed;  // key path -> keys read there
-        std::vector<std::pair<std::string, YAML::Node>> maps;   // user maps handed out, by path
+        std::map<std::string, std::set<std::string>> accessed; // key path -> keys read there
+        std::vector<std::pair<std::string, YAML::Node>> maps;  // user maps handed out, by path
         std::vector<std::pair<std::string, std::string>> fromDefaults;
-        std::set<std::string> reported;                         // key paths in fromDefaults
+        std::set<std::string> reported; // key paths in fromDefaults
     };
     Dict(YAML::Node user, YAML::Node defaults, std::string file, std::string defaultsFile, std::string path,
          std::shared_ptr<Tracker> tracker);

@@ -35,24 +35,34 @@ std::string mpiVersion() {
     int n = 0;
     MPI_Get_library_version(v, &n);
     std::string s(v, static_cast<std::size_t>(n));
-    if (auto p = s.find(','); p != std::string::npos) s.resize(p);  // "Open MPI v4.1.4"
+    if (auto p = s.find(','); p != std::string::npos) s.resize(p); // "Open MPI v4.1.4"
     while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
     return s;
 }
 } // namespace
 
-void Log::setRank(int rank) { rank_ = rank; }
-bool Log::master() { return rank_ == 0; }
-std::ostream& Log::out() { return rank_ == 0 ? std::cout : nullStream; }
+void Log::setRank(int rank) {
+    rank_ = rank;
+}
+bool Log::master() {
+    return rank_ == 0;
+}
+std::ostream& Log::out() {
+    return rank_ == 0 ? std::cout : nullStream;
+}
 
-void Log::info(const std::string& line) { out() << line << '\n' << std::flush; }
+void Log::info(const std::string& line) {
+    out() << line << '\n' << std::flush;
+}
 
 void Log::warning(const std::string& what) {
     ++warnings_;
     out() << "--> Warning: " << what << '\n' << std::flush;
 }
 
-int Log::warnings() { return warnings_; }
+int Log::warnings() {
+    return warnings_;
+}
 
 void Log::end() {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -13,11 +13,11 @@ class Log {
 public:
     static void setRank(int rank);
     static bool master();
-    static std::ostream& out();                          // rank 0: stdout; others: discarded
+    static std::ostream& out(); // rank 0: stdout; others: discarded
     static void info(const std::string& line);
-    static void warning(const std::string& what);        // "--> Warning: ..."; counted
+    static void warning(const std::string& what); // "--> Warning: ..."; counted
     static int warnings();
-    static void end();                                    // ExecutionTime line, then "End"
+    static void end(); // ExecutionTime line, then "End"
 };
 
 struct BannerInfo {

@@ -20,7 +20,7 @@ TimeLoop::TimeLoop(double startTime, long long startStep, double dt, const Stage
 bool TimeLoop::run() {
     if (last_ || time_ >= endTime_ - 0.5 * dt_) return false;
     ++step_;
-    time_ = startTime_ + double(step_ - startStep_) * dt_;  // no drift from summing dt
+    time_ = startTime_ + double(step_ - startStep_) * dt_; // no drift from summing dt
     write_ = false;
     endStop_ = time_ >= endTime_ - 0.5 * dt_;
     if (time_ >= nextWrite_ - 0.5 * dt_) {

@@ -21,7 +21,7 @@ public:
     bool writeNow() const { return write_; }
     bool clockLimitReached() const { return clockStop_; }
     bool endReached() const { return endStop_; }
-    double time() const { return time_; }  // at the end of the current step
+    double time() const { return time_; } // at the end of the current step
     long long step() const { return step_; }
     double dt() const { return dt_; }
 

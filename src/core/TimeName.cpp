@@ -7,7 +7,7 @@
 namespace tabletsim {
 
 std::string timeName(double t, int precision) {
-    if (t == 0.0) t = 0.0;  // no "-0"
+    if (t == 0.0) t = 0.0; // no "-0"
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.*g", precision, t);
     return buf;

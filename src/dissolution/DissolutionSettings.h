@@ -8,12 +8,12 @@
 namespace tabletsim::dissolution {
 
 struct DissolutionSettings {
-    double solubility = 0;           // kg/m³, C_s
-    double diffusivity = 0;          // m²/s, D
-    std::string massTransfer;        // constant | sherwood
-    double massTransferCoefficient = 0;  // m/s, K (constant)
-    std::string waterUptake;         // none | exposedArea
-    double uptakeRate = 0;           // m/s
+    double solubility = 0;              // kg/m³, C_s
+    double diffusivity = 0;             // m²/s, D
+    std::string massTransfer;           // constant | sherwood
+    double massTransferCoefficient = 0; // m/s, K (constant)
+    std::string waterUptake;            // none | exposedArea
+    double uptakeRate = 0;              // m/s
     double maxSwellingRatio = 1;
     double wetAdhesionFraction = 1;
 };

@@ -20,8 +20,8 @@ namespace tabletsim {
 namespace {
 
 constexpr std::size_t binaryHeaderBytes = 80;
-constexpr std::size_t binaryPreambleBytes = 84;  // header + uint32 triangle count
-constexpr std::size_t binaryTriangleBytes = 50;  // 12 floats + uint16 attribute
+constexpr std::size_t binaryPreambleBytes = 84; // header + uint32 triangle count
+constexpr std::size_t binaryTriangleBytes = 50; // 12 floats + uint16 attribute
 
 std::string formatNumber(double v) {
     std::ostringstream s;
@@ -59,14 +59,17 @@ std::string slurp(const std::filesystem::path& path) {
 // STL binary is little-endian whatever the host.
 std::uint32_t readLe32(const char* p) {
     const auto* u = reinterpret_cast<const unsigned char*>(p);
-    return std::uint32_t(u[0]) | (std::uint32_t(u[1]) << 8) | (std::uint32_t(u[2]) << 16) |
-           (std::uint32_t(u[3]) << 24);
+    return std::uint32_t(u[0]) | (std::uint32_t(u[1]) << 8) | (std::uint32_t(u[2]) << 16) | (std::uint32_t(u[3]) << 24);
 }
 void writeLe32(std::string& out, std::uint32_t v) {
     for (int b = 0; b < 4; ++b) out.push_back(static_cast<char>((v >> (8 * b)) & 0xffu));
 }
-float readFloat(const char* p) { return std::bit_cast<float>(readLe32(p)); }
-void writeFloat(std::string& out, double v) { writeLe32(out, std::bit_cast<std::uint32_t>(static_cast<float>(v))); }
+float readFloat(const char* p) {
+    return std::bit_cast<float>(readLe32(p));
+}
+void writeFloat(std::string& out, double v) {
+    writeLe32(out, std::bit_cast<std::uint32_t>(static_cast<float>(v)));
+}
 
 bool startsWithSolid(const std::string& data) {
     std::size_t i = 0;
@@ -82,7 +85,9 @@ bool isText(const std::string& data) {
     });
 }
 
-bool containsFacet(const std::string& data) { return lower(data).find("facet") != std::string::npos; }
+bool containsFacet(const std::string& data) {
+    return lower(data).find("facet") != std::string::npos;
+}
 
 std::string trim(std::string_view s) {
     const auto first = s.find_first_not_of(" \t\r\n\f\v");
@@ -122,13 +127,14 @@ public:
     void expect(std::string_view keyword, const std::string& context) {
         std::string_view t;
         if (!next(t)) fail("unexpected end of file: expected '" + std::string(keyword) + "' " + context, line_);
-        if (lower(t) != keyword) fail("expected '" + std::string(keyword) + "' " + context + ", got '" + std::string(t) + "'");
+        if (lower(t) != keyword)
+            fail("expected '" + std::string(keyword) + "' " + context + ", got '" + std::string(t) + "'");
     }
     double number(const std::string& what) {
         std::string_view t;
         if (!next(t)) fail("unexpected end of file: expected " + what, line_);
         std::string_view digits = t;
-        if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);  // from_chars refuses '+'
+        if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1); // from_chars refuses '+'
         double v = 0;
         const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
         if (ec != std::errc() || end != digits.data() + digits.size())
@@ -187,7 +193,8 @@ TriangleMesh readAscii(const std::string& data, const std::string& file) {
                 for (int c = 0; c < 3; ++c) {
                     v[k][c] = lex.number("coordinate " + std::string(1, char('x' + c)) + " of " + vertex);
                     if (!std::isfinite(v[k][c]))
-                        lex.fail("coordinate " + std::string(1, char('x' + c)) + " of " + vertex + " is not finite (NaN or infinity)");
+                        lex.fail("coordinate " + std::string(1, char('x' + c)) + " of " + vertex +
+                                 " is not finite (NaN or infinity)");
                 }
             }
             lex.expect("endloop", "after three vertices (" + facet + "; STL facets are triangles)");
@@ -214,8 +221,9 @@ TriangleMesh readBinary(const std::string& data, const std::string& file) {
     }
     if (data.size() > expected)
         throw InputError(file + ": error: binary STL triangle count mismatch: the header announces " +
-                         std::to_string(count) + " triangles (" + std::to_string(expected) + " bytes) but the file has " +
-                         std::to_string(data.size()) + " bytes (a damaged header, or an ASCII file without 'solid'?)");
+                         std::to_string(count) + " triangles (" + std::to_string(expected) +
+                         " bytes) but the file has " + std::to_string(data.size()) +
+                         " bytes (a damaged header, or an ASCII file without 'solid'?)");
 
     TriangleMesh mesh;
     const char* headerEnd = std::find(data.data(), data.data() + binaryHeaderBytes, '\0');
@@ -241,7 +249,7 @@ TriangleMesh readBinary(const std::string& data, const std::string& file) {
 
 void appendNumber(std::string& out, double v) {
     char buf[32];
-    const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);  // shortest round-trip form
+    const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v); // shortest round-trip form
     out.append(buf, ec == std::errc() ? end : buf);
 }
 
@@ -284,7 +292,7 @@ std::string binaryData(const TriangleMesh& mesh, const std::string& file) {
         for (int c = 0; c < 3; ++c) writeFloat(out, n[c]);
         for (const Vec3& p : t.v)
             for (int c = 0; c < 3; ++c) writeFloat(out, p[c]);
-        out.append(2, '\0');  // attribute byte count: unused
+        out.append(2, '\0'); // attribute byte count: unused
     }
     return out;
 }
@@ -314,7 +322,9 @@ void writeAtomically(const std::filesystem::path& path, const std::string& data)
 
 } // namespace
 
-Vec3 geometricNormal(const std::array<Vec3, 3>& v) { return normalised(cross(v[1] - v[0], v[2] - v[0])); }
+Vec3 geometricNormal(const std::array<Vec3, 3>& v) {
+    return normalised(cross(v[1] - v[0], v[2] - v[0]));
+}
 
 Triangle makeTriangle(const Vec3& a, const Vec3& b, const Vec3& c) {
     Triangle t{{a, b, c}, {}};
@@ -412,12 +422,13 @@ SurfaceCheck checkClosed(const TriangleMesh& mesh, const std::string& name) {
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
         const Triangle& tri = mesh.triangles[t];
         const std::array<std::uint32_t, 3> id{weld(tri.v[0]), weld(tri.v[1]), weld(tri.v[2])};
-        const double longest = std::max({norm(tri.v[1] - tri.v[0]), norm(tri.v[2] - tri.v[1]), norm(tri.v[0] - tri.v[2])});
+        const double longest =
+            std::max({norm(tri.v[1] - tri.v[0]), norm(tri.v[2] - tri.v[1]), norm(tri.v[0] - tri.v[2])});
         const bool collapsed = id[0] == id[1] || id[1] == id[2] || id[2] == id[0];
         if (collapsed || norm(cross(tri.v[1] - tri.v[0], tri.v[2] - tri.v[0])) <= 1e-12 * longest * longest) {
             if (report.degenerateTriangles++ == 0) firstDegenerate = t;
         }
-        if (collapsed) continue;  // its edges cancel themselves; a sliver's edges still count
+        if (collapsed) continue; // its edges cancel themselves; a sliver's edges still count
         for (int k = 0; k < 3; ++k) {
             const std::uint32_t a = id[k], b = id[(k + 1) % 3];
             edges.emplace_back((std::uint64_t(std::min(a, b)) << 32) | std::max(a, b), a < b);
@@ -435,10 +446,14 @@ SurfaceCheck checkClosed(const TriangleMesh& mesh, const std::string& name) {
         const std::size_t uses = j - i;
         ++report.edges;
         bool bad = true;
-        if (uses == 1) ++open;
-        else if (uses > 2) ++nonManifold;
-        else if (forward != 1) ++misoriented;
-        else bad = false;
+        if (uses == 1)
+            ++open;
+        else if (uses > 2)
+            ++nonManifold;
+        else if (forward != 1)
+            ++misoriented;
+        else
+            bad = false;
         if (bad && !haveBad) {
             firstBad = edges[i].first;
             haveBad = true;
@@ -458,8 +473,8 @@ SurfaceCheck checkClosed(const TriangleMesh& mesh, const std::string& name) {
             parts.push_back(std::to_string(misoriented) +
                             " edges whose two triangles have inconsistent orientation (normals flipped)");
         for (std::size_t p = 0; p < parts.size(); ++p) what += (p ? ", " : "") + parts[p];
-        what += "; e.g. the edge from " + formatPoint(a) + " to " + formatPoint(b) +
-                " (vertices welded within " + formatNumber(tol) + " m)";
+        what += "; e.g. the edge from " + formatPoint(a) + " to " + formatPoint(b) + " (vertices welded within " +
+                formatNumber(tol) + " m)";
         throw InputError(what);
     }
 
@@ -470,8 +485,9 @@ SurfaceCheck checkClosed(const TriangleMesh& mesh, const std::string& name) {
 
     if (report.degenerateTriangles)
         report.warnings.push_back(name + ": warning: " + std::to_string(report.degenerateTriangles) +
-                                  " degenerate (zero-area) triangles, e.g. triangle " + std::to_string(firstDegenerate) +
-                                  " at " + formatPoint(mesh.triangles[firstDegenerate].v[0]));
+                                  " degenerate (zero-area) triangles, e.g. triangle " +
+                                  std::to_string(firstDegenerate) + " at " +
+                                  formatPoint(mesh.triangles[firstDegenerate].v[0]));
     return report;
 }
 

@@ -51,9 +51,9 @@ TriangleMesh readStl(const std::filesystem::path& path);
 void writeStl(const std::filesystem::path& path, const TriangleMesh& mesh, StlFormat format = StlFormat::binary);
 
 struct SurfaceCheck {
-    std::size_t vertices = 0;  // after welding
+    std::size_t vertices = 0; // after welding
     std::size_t edges = 0;
-    std::size_t degenerateTriangles = 0;  // zero area; harmless for the volume, reported
+    std::size_t degenerateTriangles = 0; // zero area; harmless for the volume, reported
     std::vector<std::string> warnings;
 };
 

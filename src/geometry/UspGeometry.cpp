@@ -80,8 +80,10 @@ void addDisc(TriangleMesh& mesh, const Vec3& centre, const std::vector<Vec3>& ri
     const std::size_t n = rim.size();
     for (std::size_t m = 0; m < n; ++m) {
         const std::size_t next = (m + 1) % n;
-        if (up) addTriangle(mesh, centre, rim[m], rim[next]);
-        else addTriangle(mesh, centre, rim[next], rim[m]);
+        if (up)
+            addTriangle(mesh, centre, rim[m], rim[next]);
+        else
+            addTriangle(mesh, centre, rim[next], rim[m]);
     }
 }
 
@@ -107,21 +109,23 @@ double vesselRadiusAt(const UspDimensions& d, double z) {
 // corner arc, right side, top chord, left side, left corner arc.
 std::vector<std::pair<double, double>> bladeOutline(const UspDimensions& d) {
     const double zc = d.bladeClearance, Ra = d.arcRadius;
-    const double zArc = zc + std::sqrt(Ra * Ra - 0.25 * d.bottomChord * d.bottomChord);  // centre on the shaft axis
-    const double alphaBottom = std::asin(0.5 * d.bottomChord / Ra);  // from straight down
+    const double zArc = zc + std::sqrt(Ra * Ra - 0.25 * d.bottomChord * d.bottomChord); // centre on the shaft axis
+    const double alphaBottom = std::asin(0.5 * d.bottomChord / Ra);                     // from straight down
     const double alphaTop = std::asin(std::min(1.0, 0.5 * d.topChord / Ra));
     const int arcSegments = std::max(8, int(std::ceil((alphaTop - alphaBottom) / (2 * pi / d.segments))));
     const double zTop = zc + d.bladeHeight;
 
-    std::vector<std::pair<double, double>> right;  // bottom-right corner up to the top-right corner
+    std::vector<std::pair<double, double>> right; // bottom-right corner up to the top-right corner
     right.emplace_back(0.5 * d.bottomChord, zc);
     for (int s = 1; s <= arcSegments; ++s) {
         const double alpha = alphaBottom + (alphaTop - alphaBottom) * s / arcSegments;
         right.emplace_back(Ra * std::sin(alpha), zArc - Ra * std::cos(alpha));
     }
     right.back().first = 0.5 * d.topChord;
-    if (d.bladeSideLength() > 1e-9 * d.bladeHeight) right.emplace_back(0.5 * d.topChord, zTop);
-    else right.back().second = zTop;
+    if (d.bladeSideLength() > 1e-9 * d.bladeHeight)
+        right.emplace_back(0.5 * d.topChord, zTop);
+    else
+        right.back().second = zTop;
 
     std::vector<std::pair<double, double>> outline = right;
     for (auto it = right.rbegin(); it != right.rend(); ++it) outline.emplace_back(-it->first, it->second);
@@ -144,9 +148,9 @@ TriangleMesh blade(const UspDimensions& d) {
         const std::size_t j = (i + 1) % n;
         const Vec3 f0{outline[i].first, -y, outline[i].second}, f1{outline[j].first, -y, outline[j].second};
         const Vec3 b0{outline[i].first, y, outline[i].second}, b1{outline[j].first, y, outline[j].second};
-        addTriangle(mesh, {cx, -y, cz}, f0, f1);  // front face, normal −y (convex: a fan is fine)
-        addTriangle(mesh, {cx, y, cz}, b1, b0);   // back face, normal +y
-        addTriangle(mesh, f0, b0, b1);            // rim, normal outward in the x–z plane
+        addTriangle(mesh, {cx, -y, cz}, f0, f1); // front face, normal −y (convex: a fan is fine)
+        addTriangle(mesh, {cx, y, cz}, b1, b0);  // back face, normal +y
+        addTriangle(mesh, f0, b0, b1);           // rim, normal outward in the x–z plane
         addTriangle(mesh, f0, b1, f1);
     }
     return mesh;
@@ -161,7 +165,9 @@ TriangleMesh rotated(TriangleMesh mesh, double angle) {
     return mesh;
 }
 
-int shaftSegments(const UspDimensions& d) { return std::max(32, d.segments / 4); }
+int shaftSegments(const UspDimensions& d) {
+    return std::max(32, d.segments / 4);
+}
 
 } // namespace
 
@@ -175,7 +181,7 @@ double UspDimensions::bladeSideLength() const {
 double liquidVolume(const UspDimensions& d, double h) {
     const double R = d.vesselRadius();
     if (h <= 0) return 0;
-    if (h <= R) return pi * h * h * (3 * R - h) / 3;  // spherical cap
+    if (h <= R) return pi * h * h * (3 * R - h) / 3; // spherical cap
     return 2.0 / 3.0 * pi * R * R * R + pi * R * R * (h - R);
 }
 
@@ -184,7 +190,7 @@ double fillHeight(const UspDimensions& d) {
     if (!(d.fillVolume > 0) || d.fillVolume > capacity)
         throw InputError("vessel.fillVolume = " + num(d.fillVolume) + " m³ does not fit the vessel (capacity " +
                          num(capacity) + " m³ up to height " + num(d.vesselHeight) + " m)");
-    double lo = 0, hi = d.vesselHeight;  // liquidVolume is increasing in h: bisection
+    double lo = 0, hi = d.vesselHeight; // liquidVolume is increasing in h: bisection
     for (int it = 0; it < 200 && hi - lo > 1e-15 * d.vesselHeight; ++it) {
         const double mid = 0.5 * (lo + hi);
         (liquidVolume(d, mid) < d.fillVolume ? lo : hi) = mid;
@@ -203,13 +209,13 @@ TriangleMesh vesselMesh(const UspDimensions& d) {
     const int M = int(std::ceil(pi / (4 * std::sqrt(1e-4))));
     std::vector<std::vector<Vec3>> rings;
     for (int k = 1; k <= M; ++k) {
-        const double phi = 0.5 * pi * k / M;  // from the bottom pole
+        const double phi = 0.5 * pi * k / M; // from the bottom pole
         const double z = k == M ? R : R - R * std::cos(phi);
         rings.push_back(ring(f * R * std::sin(phi), z, N));
     }
     TriangleMesh mesh;
     mesh.name = "vessel";
-    addDisc(mesh, {0, 0, 0}, rings.front(), false);  // pole fan, normal down
+    addDisc(mesh, {0, 0, 0}, rings.front(), false); // pole fan, normal down
     for (std::size_t k = 0; k + 1 < rings.size(); ++k) addBand(mesh, rings[k], rings[k + 1]);
     const auto top = ring(f * R, d.vesselHeight, N);
     addBand(mesh, rings.back(), top);
@@ -234,7 +240,7 @@ TriangleMesh dieMesh(const UspDimensions& d) {
     const auto bottom = ring(r, 0.0, N), top = ring(r, d.dieHeight, N);
     TriangleMesh mesh;
     mesh.name = "die";
-    for (std::size_t m = 0; m < bottom.size(); ++m) {  // as addBand, reversed: normals towards the axis
+    for (std::size_t m = 0; m < bottom.size(); ++m) { // as addBand, reversed: normals towards the axis
         const std::size_t next = (m + 1) % bottom.size();
         addTriangle(mesh, bottom[m], top[next], bottom[next]);
         addTriangle(mesh, bottom[m], top[m], top[next]);
@@ -253,7 +259,9 @@ TriangleMesh punchMesh(const UspDimensions& d) {
 double bladeArea(const UspDimensions& d) {
     const double Ra = d.arcRadius;
     // ∫√(Ra² − u²) du = (u√(Ra² − u²) + Ra² asin(u/Ra)) / 2
-    auto F = [Ra](double u) { return 0.5 * (u * std::sqrt(std::max(0.0, Ra * Ra - u * u)) + Ra * Ra * std::asin(u / Ra)); };
+    auto F = [Ra](double u) {
+        return 0.5 * (u * std::sqrt(std::max(0.0, Ra * Ra - u * u)) + Ra * Ra * std::asin(u / Ra));
+    };
     const double u0 = std::sqrt(Ra * Ra - 0.25 * d.bottomChord * d.bottomChord);
     const double u1 = std::sqrt(Ra * Ra - 0.25 * d.topChord * d.topChord);
     return d.bladeSideLength() * d.topChord + 2 * (F(u0) - F(u1));
@@ -277,8 +285,10 @@ UspDimensions readUspDimensions(const Dict& geometry, std::vector<std::string>& 
     d.fillVolume = vessel.number("fillVolume", Range::positive());
     d.segments = int(vessel.integer("segments", Range::between(16, 65536)));
     if (d.vesselHeight <= d.vesselRadius())
-        vessel.fail("height", "the vessel (" + num(d.vesselHeight) + " m) must be taller than the radius of its "
-                              "hemispherical bottom (" + num(d.vesselRadius()) + " m)");
+        vessel.fail("height", "the vessel (" + num(d.vesselHeight) +
+                                  " m) must be taller than the radius of its "
+                                  "hemispherical bottom (" +
+                                  num(d.vesselRadius()) + " m)");
     const double capacity = liquidVolume(d, d.vesselHeight);
     if (d.fillVolume >= capacity)
         vessel.fail("fillVolume", num(d.fillVolume) + " m³ does not fit the vessel (capacity " + num(capacity) +
@@ -299,20 +309,23 @@ UspDimensions readUspDimensions(const Dict& geometry, std::vector<std::string>& 
     if (d.bladeSideLength() < 0)
         paddle.fail("bladeHeight", "with topChord = " + num(d.topChord) + " m, bottomChord = " + num(d.bottomChord) +
                                        " m and arcRadius = " + num(d.arcRadius) + " m the corner arcs rise " +
-                                       num(d.bladeHeight - d.bladeSideLength()) + " m, more than bladeHeight = " +
-                                       num(d.bladeHeight) + " m (the vertical sides would be " +
-                                       num(d.bladeSideLength()) + " m long)");
+                                       num(d.bladeHeight - d.bladeSideLength()) +
+                                       " m, more than bladeHeight = " + num(d.bladeHeight) +
+                                       " m (the vertical sides would be " + num(d.bladeSideLength()) + " m long)");
     if (d.shaftDiameter >= d.bottomChord)
-        paddle.fail("shaftDiameter", num(d.shaftDiameter) + " m must be less than bottomChord (" + num(d.bottomChord) + " m)");
+        paddle.fail("shaftDiameter",
+                    num(d.shaftDiameter) + " m must be less than bottomChord (" + num(d.bottomChord) + " m)");
     if (d.bladeThickness >= d.bottomChord)
-        paddle.fail("bladeThickness", num(d.bladeThickness) + " m must be less than bottomChord (" + num(d.bottomChord) + " m)");
+        paddle.fail("bladeThickness",
+                    num(d.bladeThickness) + " m must be less than bottomChord (" + num(d.bottomChord) + " m)");
     // Every blade corner must lie inside the vessel wall (the wall narrows in the hemisphere).
     for (const auto& [x, z] : bladeOutline(d)) {
         const double reach = std::hypot(x, 0.5 * d.bladeThickness);
         if (reach >= vesselRadiusAt(d, z))
-            paddle.fail("bladeClearance", "the blade does not fit in the vessel: its edge at x = " + num(x) + " m, z = " +
-                                              num(z) + " m reaches " + num(reach) + " m from the axis, where the wall is at " +
-                                              num(vesselRadiusAt(d, z)) + " m (raise bladeClearance or shorten the chords)");
+            paddle.fail("bladeClearance", "the blade does not fit in the vessel: its edge at x = " + num(x) +
+                                              " m, z = " + num(z) + " m reaches " + num(reach) +
+                                              " m from the axis, where the wall is at " + num(vesselRadiusAt(d, z)) +
+                                              " m (raise bladeClearance or shorten the chords)");
     }
     const double liquidTop = fillHeight(d);
     if (d.bladeClearance + d.bladeHeight >= liquidTop)
@@ -330,11 +343,12 @@ UspDimensions readUspDimensions(const Dict& geometry, std::vector<std::string>& 
 
     for (const Tolerance& t : uspTolerances) {
         const double v = d.*t.member;
-        const double slack = 1e-9 * t.max;  // 0.0740 typed by the user is inside 0.0740–0.0750
+        const double slack = 1e-9 * t.max; // 0.0740 typed by the user is inside 0.0740–0.0750
         if (v >= t.min - slack && v <= t.max + slack) continue;
         const Dict& section = std::string(t.section) == "vessel" ? vessel : paddle;
-        warnings.push_back(section.where(t.key) + ": warning: " + t.section + "." + t.key + " = " + num(v) + " " + t.unit +
-                           " is outside the " + t.source + " range " + num(t.min) + "–" + num(t.max) + " " + t.unit);
+        warnings.push_back(section.where(t.key) + ": warning: " + t.section + "." + t.key + " = " + num(v) + " " +
+                           t.unit + " is outside the " + t.source + " range " + num(t.min) + "–" + num(t.max) + " " +
+                           t.unit);
     }
     return d;
 }

@@ -15,22 +15,22 @@ class Dict;
 // serve tests and benchmarks).
 struct UspDimensions {
     // vessel
-    double vesselDiameter = 0.100;  // inner diameter
-    double vesselHeight = 0.185;    // inside bottom to rim
-    double fillVolume = 9.0e-4;     // medium volume (m³)
-    int segments = 256;             // facets around the circumference
+    double vesselDiameter = 0.100; // inner diameter
+    double vesselHeight = 0.185;   // inside bottom to rim
+    double fillVolume = 9.0e-4;    // medium volume (m³)
+    int segments = 256;            // facets around the circumference
     // paddle (blade in the x–z plane)
     double topChord = 0.0745;
     double bottomChord = 0.042;
     double bladeHeight = 0.019;
-    double arcRadius = 0.0415;  // lower corners, centred on the shaft axis
+    double arcRadius = 0.0415; // lower corners, centred on the shaft axis
     double bladeThickness = 0.004;
     double shaftDiameter = 0.0095;
-    double bladeClearance = 0.025;  // blade bottom above the vessel inside bottom
+    double bladeClearance = 0.025; // blade bottom above the vessel inside bottom
     // compaction die
     double dieDiameter = 0.010;
     double dieHeight = 0.020;
-    double punchClearance = 2.0e-5;  // radial gap between punch and die wall
+    double punchClearance = 2.0e-5; // radial gap between punch and die wall
 
     double vesselRadius() const { return 0.5 * vesselDiameter; }
     double punchDiameter() const { return dieDiameter - 2.0 * punchClearance; }

@@ -25,11 +25,13 @@ struct Projected {
     std::array<i64, 3> x;
     std::array<i64, 3> y;
     std::array<double, 3> z;
-    int delta;  // winding change for a ray going +z: +1 entering (normal z < 0), −1 leaving
+    int delta; // winding change for a ray going +z: +1 entering (normal z < 0), −1 leaving
 };
 
 // Twice the signed area of (a, b, p): positive when p lies left of a → b.
-inline i64 orient(i64 ax, i64 ay, i64 bx, i64 by, i64 px, i64 py) { return (bx - ax) * (py - ay) - (by - ay) * (px - ax); }
+inline i64 orient(i64 ax, i64 ay, i64 bx, i64 by, i64 px, i64 py) {
+    return (bx - ax) * (py - ay) - (by - ay) * (px - ax);
+}
 
 // The sign of an edge function after moving p by (ε, ε²) (simulation of simplicity,
 // Edelsbrunner & Mücke 1990): a ray through an edge or vertex then belongs to exactly one of
@@ -45,12 +47,12 @@ inline bool crossing(const Projected& t, i64 px, i64 py, double& z) {
     const i64 w0 = orient(t.x[1], t.y[1], t.x[2], t.y[2], px, py);
     const i64 w1 = orient(t.x[2], t.y[2], t.x[0], t.y[0], px, py);
     const i64 w2 = orient(t.x[0], t.y[0], t.x[1], t.y[1], px, py);
-    const bool ccw = t.delta < 0;  // counter-clockwise seen from +z: normal up
+    const bool ccw = t.delta < 0; // counter-clockwise seen from +z: normal up
     if (edgePositive(w0, t.x[1], t.y[1], t.x[2], t.y[2]) != ccw) return false;
     if (edgePositive(w1, t.x[2], t.y[2], t.x[0], t.y[0]) != ccw) return false;
     if (edgePositive(w2, t.x[0], t.y[0], t.x[1], t.y[1]) != ccw) return false;
     const double b0 = double(w0), b1 = double(w1), b2 = double(w2);
-    z = (b0 * t.z[0] + b1 * t.z[1] + b2 * t.z[2]) / (b0 + b1 + b2);  // barycentric interpolation
+    z = (b0 * t.z[0] + b1 * t.z[1] + b2 * t.z[2]) / (b0 + b1 + b2); // barycentric interpolation
     return true;
 }
 
@@ -96,11 +98,13 @@ int voxeliseThreads() {
 
 std::vector<float> insideFraction(const TriangleMesh& mesh, const LatticeBox& box, int subSamples, double zClipTop) {
     if (!(box.dx > 0) || !std::isfinite(box.dx))
-        throw InputError("voxelisation of '" + mesh.name + "': the cell size must be positive, got " + std::to_string(box.dx));
+        throw InputError("voxelisation of '" + mesh.name + "': the cell size must be positive, got " +
+                         std::to_string(box.dx));
     if (box.n[0] < 1 || box.n[1] < 1 || box.n[2] < 1)
         throw InputError("voxelisation of '" + mesh.name + "': the lattice needs at least one cell in each direction");
     if (subSamples < 1 || subSamples > 64)
-        throw InputError("voxelisation of '" + mesh.name + "': subSamples must be 1–64, got " + std::to_string(subSamples));
+        throw InputError("voxelisation of '" + mesh.name + "': subSamples must be 1–64, got " +
+                         std::to_string(subSamples));
 
     const int n0 = box.n[0], n1 = box.n[1], nz = box.n[2];
     std::vector<float> fraction(box.cells(), 0.0f);
@@ -131,7 +135,7 @@ std::vector<float> insideFraction(const TriangleMesh& mesh, const LatticeBox& bo
     const double scale = std::min(1048576.0, 536870912.0 / maxAbs);
 
     std::vector<Projected> tris;
-    std::vector<std::array<int, 4>> footprint;  // column range i0, i1, j0, j1 (inclusive)
+    std::vector<std::array<int, 4>> footprint; // column range i0, i1, j0, j1 (inclusive)
     tris.reserve(kept.size());
     for (const Kept& k : kept) {
         const Triangle& tri = mesh.triangles[k.triangle];
@@ -142,7 +146,7 @@ std::vector<float> insideFraction(const TriangleMesh& mesh, const LatticeBox& bo
             p.z[c] = tri.v[c].z;
         }
         const i64 area = orient(p.x[0], p.y[0], p.x[1], p.y[1], p.x[2], p.y[2]);
-        if (area == 0) continue;  // vertical walls cover no ray
+        if (area == 0) continue; // vertical walls cover no ray
         p.delta = area > 0 ? -1 : +1;
         const auto [uMin, uMax] = std::minmax({k.u[0], k.u[1], k.u[2]});
         const auto [vMin, vMax] = std::minmax({k.v[0], k.v[1], k.v[2]});
@@ -156,13 +160,16 @@ std::vector<float> insideFraction(const TriangleMesh& mesh, const LatticeBox& bo
     const bool exactBinning = scale >= 4.0 * subSamples;
     auto touches = [&](const Projected& t, int i, int j) {
         if (!exactBinning) return true;
-        const i64 cx[4] = {std::llround(i * scale), std::llround((i + 1) * scale), std::llround((i + 1) * scale), std::llround(i * scale)};
-        const i64 cy[4] = {std::llround(j * scale), std::llround(j * scale), std::llround((j + 1) * scale), std::llround((j + 1) * scale)};
+        const i64 cx[4] = {std::llround(i * scale), std::llround((i + 1) * scale), std::llround((i + 1) * scale),
+                           std::llround(i * scale)};
+        const i64 cy[4] = {std::llround(j * scale), std::llround(j * scale), std::llround((j + 1) * scale),
+                           std::llround((j + 1) * scale)};
         for (int e = 0; e < 3; ++e) {
             const int a = e, b = (e + 1) % 3;
             bool allOutside = true;
             for (int c = 0; c < 4 && allOutside; ++c) {
-                const i64 w = orient(t.x[std::size_t(a)], t.y[std::size_t(a)], t.x[std::size_t(b)], t.y[std::size_t(b)], cx[c], cy[c]);
+                const i64 w = orient(t.x[std::size_t(a)], t.y[std::size_t(a)], t.x[std::size_t(b)], t.y[std::size_t(b)],
+                                     cx[c], cy[c]);
                 allOutside = t.delta < 0 ? w < 0 : w > 0;
             }
             if (allOutside) return false;
@@ -185,7 +192,8 @@ std::vector<float> insideFraction(const TriangleMesh& mesh, const LatticeBox& bo
             const auto& f = footprint[t];
             for (int j = f[2]; j <= f[3]; ++j)
                 for (int i = f[0]; i <= f[1]; ++i)
-                    if (touches(tris[t], i, j)) binned[fill[std::size_t(i) + std::size_t(n0) * std::size_t(j)]++] = std::uint32_t(t);
+                    if (touches(tris[t], i, j))
+                        binned[fill[std::size_t(i) + std::size_t(n0) * std::size_t(j)]++] = std::uint32_t(t);
         }
     }
 
@@ -208,7 +216,7 @@ std::vector<float> insideFraction(const TriangleMesh& mesh, const LatticeBox& bo
             bool rowTouched = false;
             for (int i = 0; i < n0; ++i) {
                 const std::size_t col = std::size_t(i) + std::size_t(n0) * std::size_t(j);
-                if (start[col] == start[col + 1]) continue;  // no surface above or below: outside
+                if (start[col] == start[col + 1]) continue; // no surface above or below: outside
                 column.clear();
                 bool touched = false;
                 for (int b = 0; b < subSamples; ++b) {
@@ -229,13 +237,14 @@ std::vector<float> insideFraction(const TriangleMesh& mesh, const LatticeBox& bo
                         for (const auto& [z, d] : hits) {
                             const int before = winding;
                             winding += d;
-                            if (before <= 0 && winding > 0) zIn = z;
+                            if (before <= 0 && winding > 0)
+                                zIn = z;
                             else if (before > 0 && winding <= 0 && zIn < zTop) {
                                 column.add((zIn - oz) / dx, (std::min(z, zTop) - oz) / dx);
                                 touched = true;
                             }
                         }
-                        if (winding > 0 && zIn < zTop) {  // an open surface: inside to the top
+                        if (winding > 0 && zIn < zTop) { // an open surface: inside to the top
                             column.add((zIn - oz) / dx, (zTop - oz) / dx);
                             touched = true;
                         }

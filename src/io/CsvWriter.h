@@ -21,8 +21,7 @@ public:
 
     // Throws tabletsim::Error naming the file: cannot open, exists (createNew), or a header
     // that differs from `columns` (append).
-    CsvWriter(std::filesystem::path file, std::vector<std::string> columns,
-              Mode mode = Mode::createNew);
+    CsvWriter(std::filesystem::path file, std::vector<std::string> columns, Mode mode = Mode::createNew);
 
     // Values are written in the shortest form that reads back exactly.
     void row(std::span<const double> values);

@@ -28,8 +28,7 @@ public:
     static PvdCollection loadOrCreate(const std::filesystem::path& pvd);
 
     // Appends and rewrites the file. An absolute `file` is made relative to the .pvd's folder.
-    void add(double time, const std::filesystem::path& file, int part = 0,
-             const std::string& group = {});
+    void add(double time, const std::filesystem::path& file, int part = 0, const std::string& group = {});
     // Drops entries with time > t (a run restarted from t) and rewrites the file.
     void dropAfter(double time);
     // Writes <pvd>.tmp and renames it over <pvd>.

@@ -27,12 +27,28 @@ enum class ElementType : std::uint32_t { fp32 = 1, fp64 = 2, int32 = 3, int64 = 
 const char* name(ElementType type);
 std::uint32_t sizeOf(ElementType type);
 
-template <class T> constexpr ElementType elementTypeOf() = delete;
-template <> constexpr ElementType elementTypeOf<float>() { return ElementType::fp32; }
-template <> constexpr ElementType elementTypeOf<double>() { return ElementType::fp64; }
-template <> constexpr ElementType elementTypeOf<std::int32_t>() { return ElementType::int32; }
-template <> constexpr ElementType elementTypeOf<std::int64_t>() { return ElementType::int64; }
-template <> constexpr ElementType elementTypeOf<std::uint8_t>() { return ElementType::uint8; }
+template <class T>
+constexpr ElementType elementTypeOf() = delete;
+template <>
+constexpr ElementType elementTypeOf<float>() {
+    return ElementType::fp32;
+}
+template <>
+constexpr ElementType elementTypeOf<double>() {
+    return ElementType::fp64;
+}
+template <>
+constexpr ElementType elementTypeOf<std::int32_t>() {
+    return ElementType::int32;
+}
+template <>
+constexpr ElementType elementTypeOf<std::int64_t>() {
+    return ElementType::int64;
+}
+template <>
+constexpr ElementType elementTypeOf<std::uint8_t>() {
+    return ElementType::uint8;
+}
 
 using Extents = std::array<std::uint64_t, 4>;
 
@@ -54,16 +70,16 @@ inline constexpr std::uint32_t stateFormatVersion = 1;
 
 // Writes <file>.tmp and renames it to <file>. extents all zero means one-dimensional {n,1,1,1};
 // otherwise their product must equal data.size(). Throws tabletsim::Error naming the file.
-WrittenFile writeState(const std::filesystem::path& file, const std::string& kind,
-                       std::span<const float> data, Extents extents = {});
-WrittenFile writeState(const std::filesystem::path& file, const std::string& kind,
-                       std::span<const double> data, Extents extents = {});
-WrittenFile writeState(const std::filesystem::path& file, const std::string& kind,
-                       std::span<const std::int32_t> data, Extents extents = {});
-WrittenFile writeState(const std::filesystem::path& file, const std::string& kind,
-                       std::span<const std::int64_t> data, Extents extents = {});
-WrittenFile writeState(const std::filesystem::path& file, const std::string& kind,
-                       std::span<const std::uint8_t> data, Extents extents = {});
+WrittenFile writeState(const std::filesystem::path& file, const std::string& kind, std::span<const float> data,
+                       Extents extents = {});
+WrittenFile writeState(const std::filesystem::path& file, const std::string& kind, std::span<const double> data,
+                       Extents extents = {});
+WrittenFile writeState(const std::filesystem::path& file, const std::string& kind, std::span<const std::int32_t> data,
+                       Extents extents = {});
+WrittenFile writeState(const std::filesystem::path& file, const std::string& kind, std::span<const std::int64_t> data,
+                       Extents extents = {});
+WrittenFile writeState(const std::filesystem::path& file, const std::string& kind, std::span<const std::uint8_t> data,
+                       Extents extents = {});
 
 // Reads and validates the header only (magic, version, kind length, type, sizes, file length);
 // the checksum needs the payload, so only readState() checks it.
@@ -76,15 +92,14 @@ template <class T>
 std::vector<T> readState(const std::filesystem::path& file, const std::string& expectedKind,
                          StateArrayInfo* info = nullptr);
 
-extern template std::vector<float> readState<float>(const std::filesystem::path&,
-                                                    const std::string&, StateArrayInfo*);
-extern template std::vector<double> readState<double>(const std::filesystem::path&,
-                                                      const std::string&, StateArrayInfo*);
-extern template std::vector<std::int32_t>
-readState<std::int32_t>(const std::filesystem::path&, const std::string&, StateArrayInfo*);
-extern template std::vector<std::int64_t>
-readState<std::int64_t>(const std::filesystem::path&, const std::string&, StateArrayInfo*);
-extern template std::vector<std::uint8_t>
-readState<std::uint8_t>(const std::filesystem::path&, const std::string&, StateArrayInfo*);
+extern template std::vector<float> readState<float>(const std::filesystem::path&, const std::string&, StateArrayInfo*);
+extern template std::vector<double> readState<double>(const std::filesystem::path&, const std::string&,
+                                                      StateArrayInfo*);
+extern template std::vector<std::int32_t> readState<std::int32_t>(const std::filesystem::path&, const std::string&,
+                                                                  StateArrayInfo*);
+extern template std::vector<std::int64_t> readState<std::int64_t>(const std::filesystem::path&, const std::string&,
+                                                                  StateArrayInfo*);
+extern template std::vector<std::uint8_t> readState<std::uint8_t>(const std::filesystem::path&, const std::string&,
+                                                                  StateArrayInfo*);
 
 } // namespace tabletsim::io

@@ -51,7 +51,8 @@ TimeFolderWriter::~TimeFolderWriter() {
 }
 
 void TimeFolderWriter::addStateFile(const std::string& fileName) {
-    if (!fs::is_regular_file(tmp_ / fileName)) throw Error("state file " + (tmp_ / fileName).string() + " was not written");
+    if (!fs::is_regular_file(tmp_ / fileName))
+        throw Error("state file " + (tmp_ / fileName).string() + " was not written");
     stateFiles_.push_back(fileName);
     faultPoint("timeFolder.stateFile");
 }
@@ -61,8 +62,7 @@ fs::path TimeFolderWriter::commit(TimeInfo info) {
     info.gitRevision = TABLETSIM_GIT_REVISION;
     info.written = nowUtc();
     info.files.clear();
-    for (const auto& f : stateFiles_)
-        info.files.push_back({f, fs::file_size(tmp_ / f), hex(fileChecksum(tmp_ / f))});
+    for (const auto& f : stateFiles_) info.files.push_back({f, fs::file_size(tmp_ / f), hex(fileChecksum(tmp_ / f))});
 
     YAML::Emitter y;
     y << YAML::BeginMap;
@@ -91,7 +91,7 @@ fs::path TimeFolderWriter::commit(TimeInfo info) {
     }
     faultPoint("timeFolder.beforeRename");
     const fs::path final = parent_ / name_;
-    if (fs::exists(final)) {  // rewriting a time: keep the old one until the new one is in place
+    if (fs::exists(final)) { // rewriting a time: keep the old one until the new one is in place
         const fs::path old = parent_ / (name_ + ".old.tmp");
         fs::remove_all(old);
         fs::rename(final, old);
@@ -135,8 +135,10 @@ std::optional<TimeEntry> startTime(const fs::path& parent, const Control& contro
         return std::nullopt;
     }
     switch (control.startFrom) {
-    case StartFrom::latestTime: return times.back();
-    case StartFrom::firstTime: return times.front();
+    case StartFrom::latestTime:
+        return times.back();
+    case StartFrom::firstTime:
+        return times.front();
     case StartFrom::startTime:
         for (const auto& t : times)
             if (timeName(t.time, 12) == timeName(control.startTime, 12)) return t;
@@ -170,7 +172,8 @@ TimeInfo readTimeInfo(const fs::path& folder, bool verify) {
         info.gitRevision = y["gitRevision"].as<std::string>();
         info.written = y["written"].as<std::string>();
         for (const auto& f : y["files"])
-            info.files.push_back({f["name"].as<std::string>(), f["bytes"].as<std::uintmax_t>(), f["checksum"].as<std::string>()});
+            info.files.push_back(
+                {f["name"].as<std::string>(), f["bytes"].as<std::uintmax_t>(), f["checksum"].as<std::string>()});
         if (y["state"]) info.extra = y["state"];
     } catch (const YAML::Exception& e) {
         throw Error(file.string() + ": incomplete or damaged (" + e.what() + ")");

@@ -18,18 +18,18 @@ namespace tabletsim::io {
 struct StateFileEntry {
     std::string name;
     std::uintmax_t bytes = 0;
-    std::string checksum;  // 16 hex digits (io/Checksum.h)
+    std::string checksum; // 16 hex digits (io/Checksum.h)
 };
 
 struct TimeInfo {
-    double time = 0;         // s
+    double time = 0; // s
     long long step = 0;
-    double dt = 0;           // s
+    double dt = 0; // s
     std::string application;
-    std::string input;       // the folder this run started from ("none" from rest)
-    std::string version, gitRevision, written;  // filled in by commit()
-    std::vector<StateFileEntry> files;          // filled in by commit()
-    YAML::Node extra;        // application state, e.g. {paddleAngle: 1.2}
+    std::string input;                         // the folder this run started from ("none" from rest)
+    std::string version, gitRevision, written; // filled in by commit()
+    std::vector<StateFileEntry> files;         // filled in by commit()
+    YAML::Node extra;                          // application state, e.g. {paddleAngle: 1.2}
 };
 
 class TimeFolderWriter {
@@ -37,11 +37,11 @@ public:
     // Creates <parent>/<name>.tmp/, removing a stale one a killed run left behind. The name
     // gets more digits when 6 would collide with a folder already in `parent`.
     TimeFolderWriter(const std::filesystem::path& parent, double time);
-    ~TimeFolderWriter();  // not committed: the .tmp folder is removed
+    ~TimeFolderWriter(); // not committed: the .tmp folder is removed
     TimeFolderWriter(const TimeFolderWriter&) = delete;
     TimeFolderWriter& operator=(const TimeFolderWriter&) = delete;
 
-    const std::filesystem::path& path() const { return tmp_; }  // write files here
+    const std::filesystem::path& path() const { return tmp_; } // write files here
     const std::string& name() const { return name_; }
     // A file in path() that a continued run needs: listed in time.yaml with size and checksum.
     void addStateFile(const std::string& fileName);

@@ -27,54 +27,42 @@ namespace tabletsim::io {
 
 namespace {
 
-[[noreturn]] void refuse(const std::filesystem::path& file, const std::string& why)
-{
+[[noreturn]] void refuse(const std::filesystem::path& file, const std::string& why) {
     throw Error("cannot write '" + file.string() + "': " + why);
 }
 
-std::uint64_t cellCount(const CellBox& box)
-{
+std::uint64_t cellCount(const CellBox& box) {
     std::uint64_t n = 1;
-    for (int a = 0; a < 3; ++a)
-        n *= static_cast<std::uint64_t>(box.hi[a] - box.lo[a]);
+    for (int a = 0; a < 3; ++a) n *= static_cast<std::uint64_t>(box.hi[a] - box.lo[a]);
     return n;
 }
 
-void checkBox(const std::filesystem::path& file, const ImageGrid& whole, const CellBox& box)
-{
+void checkBox(const std::filesystem::path& file, const ImageGrid& whole, const CellBox& box) {
     for (int a = 0; a < 3; ++a) {
-        if (whole.cells[a] < 1)
-            refuse(file, "grid has no cells along axis " + std::to_string(a));
+        if (whole.cells[a] < 1) refuse(file, "grid has no cells along axis " + std::to_string(a));
         if (box.lo[a] < 0 || box.hi[a] > whole.cells[a] || box.lo[a] >= box.hi[a])
-            refuse(file, "piece cells [" + std::to_string(box.lo[a]) + ", " +
-                             std::to_string(box.hi[a]) + ") along axis " + std::to_string(a) +
-                             " are not a non-empty part of [0, " +
+            refuse(file, "piece cells [" + std::to_string(box.lo[a]) + ", " + std::to_string(box.hi[a]) +
+                             ") along axis " + std::to_string(a) + " are not a non-empty part of [0, " +
                              std::to_string(whole.cells[a]) + ")");
     }
-    if (!(whole.spacing > 0.0))
-        refuse(file, "spacing " + toText(whole.spacing) + " must be positive");
+    if (!(whole.spacing > 0.0)) refuse(file, "spacing " + toText(whole.spacing) + " must be positive");
 }
 
-void checkNames(const std::filesystem::path& file, const auto& arrays)
-{
+void checkNames(const std::filesystem::path& file, const auto& arrays) {
     std::set<std::string> seen;
     for (const auto& a : arrays) {
-        if (a.name.empty())
-            refuse(file, "an array has no name");
+        if (a.name.empty()) refuse(file, "an array has no name");
         if (a.components != 1 && a.components != 3)
-            refuse(file, "array '" + a.name + "' has " + std::to_string(a.components) +
-                             " components; 1 or 3 are supported");
-        if (!seen.insert(a.name).second)
-            refuse(file, "array name '" + a.name + "' is used twice");
+            refuse(file,
+                   "array '" + a.name + "' has " + std::to_string(a.components) + " components; 1 or 3 are supported");
+        if (!seen.insert(a.name).second) refuse(file, "array name '" + a.name + "' is used twice");
     }
 }
 
 // Wraps caller memory without copying: VTK only reads it while the writer runs, and save=1
 // keeps VTK from freeing it. VTK's API takes non-const pointers, hence the const_cast.
 template <class VtkArray, class T>
-vtkSmartPointer<VtkArray> wrap(const std::string& name, int components, const T* data,
-                               std::uint64_t values)
-{
+vtkSmartPointer<VtkArray> wrap(const std::string& name, int components, const T* data, std::uint64_t values) {
     auto array = vtkSmartPointer<VtkArray>::New();
     array->SetName(name.c_str());
     array->SetNumberOfComponents(components);
@@ -82,14 +70,12 @@ vtkSmartPointer<VtkArray> wrap(const std::string& name, int components, const T*
     return array;
 }
 
-vtkSmartPointer<vtkDataArray> wrapCellField(const std::filesystem::path& file,
-                                            const CellField& field, std::uint64_t cells)
-{
+vtkSmartPointer<vtkDataArray> wrapCellField(const std::filesystem::path& file, const CellField& field,
+                                            std::uint64_t cells) {
     const std::uint64_t values = cells * static_cast<std::uint64_t>(field.components);
     return std::visit(
         [&](auto* data) -> vtkSmartPointer<vtkDataArray> {
-            if (data == nullptr)
-                refuse(file, "field '" + field.name + "' has no data");
+            if (data == nullptr) refuse(file, "field '" + field.name + "' has no data");
             using T = std::remove_const_t<std::remove_pointer_t<decltype(data)>>;
             if constexpr (std::is_same_v<T, float>)
                 return wrap<vtkFloatArray>(field.name, field.components, data, values);
@@ -99,16 +85,14 @@ vtkSmartPointer<vtkDataArray> wrapCellField(const std::filesystem::path& file,
         field.data);
 }
 
-vtkSmartPointer<vtkDataArray> wrapPointArray(const std::filesystem::path& file,
-                                             const PointArray& array, std::uint64_t points)
-{
+vtkSmartPointer<vtkDataArray> wrapPointArray(const std::filesystem::path& file, const PointArray& array,
+                                             std::uint64_t points) {
     const std::uint64_t values = points * static_cast<std::uint64_t>(array.components);
     return std::visit(
         [&](auto span) -> vtkSmartPointer<vtkDataArray> {
             if (span.size() != values)
-                refuse(file, "array '" + array.name + "' has " + std::to_string(span.size()) +
-                                 " values, expected " + std::to_string(values) + " (" +
-                                 std::to_string(points) + " points x " +
+                refuse(file, "array '" + array.name + "' has " + std::to_string(span.size()) + " values, expected " +
+                                 std::to_string(values) + " (" + std::to_string(points) + " points x " +
                                  std::to_string(array.components) + ")");
             using T = typename decltype(span)::value_type;
             if constexpr (std::is_same_v<T, double>)
@@ -120,13 +104,12 @@ vtkSmartPointer<vtkDataArray> wrapPointArray(const std::filesystem::path& file,
 }
 
 // Binary appended with zlib: compact files that ParaView reads without conversion.
-template <class Writer> void writeXml(const std::filesystem::path& file, vtkDataObject* data)
-{
+template <class Writer>
+void writeXml(const std::filesystem::path& file, vtkDataObject* data) {
     // Checked here because VTK would only log the failure to stderr, several lines long.
     const auto folder = std::filesystem::absolute(file).parent_path();
     std::error_code ec;
-    if (!std::filesystem::is_directory(folder, ec))
-        refuse(file, "folder '" + folder.string() + "' does not exist");
+    if (!std::filesystem::is_directory(folder, ec)) refuse(file, "folder '" + folder.string() + "' does not exist");
     AtomicReplace target(file);
     vtkNew<Writer> writer;
     writer->SetFileName(target.temporary().c_str());
@@ -140,21 +123,17 @@ template <class Writer> void writeXml(const std::filesystem::path& file, vtkData
     target.commit();
 }
 
-vtkNew<vtkIdTypeArray> idArray(std::uint64_t n)
-{
+vtkNew<vtkIdTypeArray> idArray(std::uint64_t n) {
     vtkNew<vtkIdTypeArray> a;
     a->SetNumberOfValues(static_cast<vtkIdType>(n));
     return a;
 }
 
-void writePolyData(const std::filesystem::path& vtp, std::span<const double> xyz,
-                   std::span<const PointArray> arrays, bool triangles,
-                   std::span<const std::array<std::int64_t, 3>> connectivity)
-{
+void writePolyData(const std::filesystem::path& vtp, std::span<const double> xyz, std::span<const PointArray> arrays,
+                   bool triangles, std::span<const std::array<std::int64_t, 3>> connectivity) {
     checkNames(vtp, arrays);
     if (xyz.size() % 3 != 0)
-        refuse(vtp, "positions hold " + std::to_string(xyz.size()) +
-                        " values, not a multiple of 3");
+        refuse(vtp, "positions hold " + std::to_string(xyz.size()) + " values, not a multiple of 3");
     const std::uint64_t n = xyz.size() / 3;
 
     vtkNew<vtkPoints> points;
@@ -169,14 +148,12 @@ void writePolyData(const std::filesystem::path& vtp, std::span<const double> xyz
             for (int c = 0; c < 3; ++c) {
                 const std::int64_t id = connectivity[t][static_cast<std::size_t>(c)];
                 if (id < 0 || static_cast<std::uint64_t>(id) >= n)
-                    refuse(vtp, "triangle " + std::to_string(t) + " refers to point " +
-                                    std::to_string(id) + " of " + std::to_string(n));
-                ids->SetValue(static_cast<vtkIdType>(3 * t + static_cast<std::size_t>(c)),
-                              static_cast<vtkIdType>(id));
+                    refuse(vtp, "triangle " + std::to_string(t) + " refers to point " + std::to_string(id) + " of " +
+                                    std::to_string(n));
+                ids->SetValue(static_cast<vtkIdType>(3 * t + static_cast<std::size_t>(c)), static_cast<vtkIdType>(id));
             }
         }
-        offsets->SetValue(static_cast<vtkIdType>(connectivity.size()),
-                          static_cast<vtkIdType>(3 * connectivity.size()));
+        offsets->SetValue(static_cast<vtkIdType>(connectivity.size()), static_cast<vtkIdType>(3 * connectivity.size()));
         cells->SetData(offsets, ids);
     } else {
         auto offsets = idArray(n + 1);
@@ -195,84 +172,69 @@ void writePolyData(const std::filesystem::path& vtp, std::span<const double> xyz
         poly->SetPolys(cells);
     else
         poly->SetVerts(cells);
-    for (const auto& a : arrays)
-        poly->GetPointData()->AddArray(wrapPointArray(vtp, a, n));
+    for (const auto& a : arrays) poly->GetPointData()->AddArray(wrapPointArray(vtp, a, n));
     writeXml<vtkXMLPolyDataWriter>(vtp, poly);
 }
 
-std::string extentText(const CellBox& box)
-{
+std::string extentText(const CellBox& box) {
     // Point extents: cells [lo, hi) have corner points lo..hi.
     std::ostringstream out;
-    for (int a = 0; a < 3; ++a)
-        out << (a ? " " : "") << box.lo[a] << ' ' << box.hi[a];
+    for (int a = 0; a < 3; ++a) out << (a ? " " : "") << box.lo[a] << ' ' << box.hi[a];
     return out.str();
 }
 
 } // namespace
 
-void writeImageDataPiece(const std::filesystem::path& vti, const ImageGrid& whole,
-                         const CellBox& piece, std::span<const CellField> fields)
-{
+void writeImageDataPiece(const std::filesystem::path& vti, const ImageGrid& whole, const CellBox& piece,
+                         std::span<const CellField> fields) {
     checkBox(vti, whole, piece);
     checkNames(vti, fields);
     vtkNew<vtkImageData> image;
-    image->SetExtent(piece.lo[0], piece.hi[0], piece.lo[1], piece.hi[1], piece.lo[2],
-                     piece.hi[2]);
+    image->SetExtent(piece.lo[0], piece.hi[0], piece.lo[1], piece.hi[1], piece.lo[2], piece.hi[2]);
     image->SetOrigin(whole.origin.data());
     image->SetSpacing(whole.spacing, whole.spacing, whole.spacing);
-    for (const auto& f : fields)
-        image->GetCellData()->AddArray(wrapCellField(vti, f, cellCount(piece)));
+    for (const auto& f : fields) image->GetCellData()->AddArray(wrapCellField(vti, f, cellCount(piece)));
     writeXml<vtkXMLImageDataWriter>(vti, image);
 }
 
-void writeImageData(const std::filesystem::path& vti, const ImageGrid& grid,
-                    std::span<const CellField> fields)
-{
+void writeImageData(const std::filesystem::path& vti, const ImageGrid& grid, std::span<const CellField> fields) {
     writeImageDataPiece(vti, grid, CellBox{{0, 0, 0}, grid.cells}, fields);
 }
 
-std::filesystem::path pieceFileName(const std::filesystem::path& pvti, int rank)
-{
+std::filesystem::path pieceFileName(const std::filesystem::path& pvti, int rank) {
     return pvti.parent_path() / (pvti.stem().string() + "_" + std::to_string(rank) + ".vti");
 }
 
-void writeImageDataSummary(const std::filesystem::path& pvti, const ImageGrid& whole,
-                           std::span<const CellBox> pieces, std::span<const CellField> fields)
-{
+void writeImageDataSummary(const std::filesystem::path& pvti, const ImageGrid& whole, std::span<const CellBox> pieces,
+                           std::span<const CellField> fields) {
     checkNames(pvti, fields);
-    if (pieces.empty())
-        refuse(pvti, "no pieces");
-    for (const auto& p : pieces)
-        checkBox(pvti, whole, p);
+    if (pieces.empty()) refuse(pvti, "no pieces");
+    for (const auto& p : pieces) checkBox(pvti, whole, p);
 
     std::ostringstream xml;
     xml << "<?xml version=\"1.0\"?>\n"
         << "<VTKFile type=\"PImageData\" version=\"1.0\" byte_order=\"LittleEndian\" "
            "header_type=\"UInt64\">\n"
         << "  <PImageData WholeExtent=\"" << extentText(CellBox{{0, 0, 0}, whole.cells})
-        << "\" GhostLevel=\"0\" Origin=\"" << toText(whole.origin[0]) << ' '
-        << toText(whole.origin[1]) << ' ' << toText(whole.origin[2]) << "\" Spacing=\""
-        << toText(whole.spacing) << ' ' << toText(whole.spacing) << ' ' << toText(whole.spacing)
-        << "\" Direction=\"1 0 0 0 1 0 0 0 1\">\n"
+        << "\" GhostLevel=\"0\" Origin=\"" << toText(whole.origin[0]) << ' ' << toText(whole.origin[1]) << ' '
+        << toText(whole.origin[2]) << "\" Spacing=\"" << toText(whole.spacing) << ' ' << toText(whole.spacing) << ' '
+        << toText(whole.spacing) << "\" Direction=\"1 0 0 0 1 0 0 0 1\">\n"
         << "    <PCellData>\n";
     for (const auto& f : fields) {
         const bool fp32 = std::holds_alternative<const float*>(f.data);
-        xml << "      <PDataArray type=\"" << (fp32 ? "Float32" : "Float64") << "\" Name=\""
-            << xmlEscape(f.name) << "\" NumberOfComponents=\"" << f.components << "\"/>\n";
+        xml << "      <PDataArray type=\"" << (fp32 ? "Float32" : "Float64") << "\" Name=\"" << xmlEscape(f.name)
+            << "\" NumberOfComponents=\"" << f.components << "\"/>\n";
     }
     xml << "    </PCellData>\n";
     for (std::size_t r = 0; r < pieces.size(); ++r)
         xml << "    <Piece Extent=\"" << extentText(pieces[r]) << "\" Source=\""
-            << xmlEscape(pieceFileName(pvti, static_cast<int>(r)).filename().string())
-            << "\"/>\n";
+            << xmlEscape(pieceFileName(pvti, static_cast<int>(r)).filename().string()) << "\"/>\n";
     xml << "  </PImageData>\n</VTKFile>\n";
     writeTextAtomically(pvti, xml.str());
 }
 
-void writeImageData(MPI_Comm comm, const std::filesystem::path& pvti, const ImageGrid& whole,
-                    const CellBox& local, std::span<const CellField> fields)
-{
+void writeImageData(MPI_Comm comm, const std::filesystem::path& pvti, const ImageGrid& whole, const CellBox& local,
+                    std::span<const CellField> fields) {
     int rank = 0;
     int size = 1;
     MPI_Comm_rank(comm, &rank);
@@ -286,8 +248,8 @@ void writeImageData(MPI_Comm comm, const std::filesystem::path& pvti, const Imag
     }
 
     // Rank 0 needs every piece's box for the summary, and whether every piece was written.
-    std::array<int, 7> mine{local.lo[0], local.hi[0], local.lo[1], local.hi[1],
-                            local.lo[2], local.hi[2], failure.empty() ? 0 : 1};
+    std::array<int, 7> mine{
+        local.lo[0], local.hi[0], local.lo[1], local.hi[1], local.lo[2], local.hi[2], failure.empty() ? 0 : 1};
     std::vector<int> all(rank == 0 ? 7 * static_cast<std::size_t>(size) : 0);
     MPI_Gather(mine.data(), 7, MPI_INT, all.data(), 7, MPI_INT, 0, comm);
 
@@ -298,8 +260,7 @@ void writeImageData(MPI_Comm comm, const std::filesystem::path& pvti, const Imag
         for (int r = 0; r < size && status == -1; ++r) {
             const int* b = all.data() + 7 * r;
             boxes[static_cast<std::size_t>(r)] = CellBox{{b[0], b[2], b[4]}, {b[1], b[3], b[5]}};
-            if (b[6] != 0)
-                status = r;
+            if (b[6] != 0) status = r;
         }
         if (status == -1) {
             try {
@@ -311,43 +272,33 @@ void writeImageData(MPI_Comm comm, const std::filesystem::path& pvti, const Imag
         }
     }
     MPI_Bcast(&status, 1, MPI_INT, 0, comm);
-    if (status == -1)
-        return;
-    if (!failure.empty())
-        throw Error(failure);
-    if (status == -2)
-        throw Error("cannot write '" + pvti.string() + "': rank 0 failed to write the summary");
-    throw Error("cannot write '" + pvti.string() + "': rank " + std::to_string(status) +
-                " failed to write its piece");
+    if (status == -1) return;
+    if (!failure.empty()) throw Error(failure);
+    if (status == -2) throw Error("cannot write '" + pvti.string() + "': rank 0 failed to write the summary");
+    throw Error("cannot write '" + pvti.string() + "': rank " + std::to_string(status) + " failed to write its piece");
 }
 
 void writeParticles(const std::filesystem::path& vtp, std::span<const double> positions,
-                    std::span<const PointArray> arrays)
-{
+                    std::span<const PointArray> arrays) {
     writePolyData(vtp, positions, arrays, false, {});
 }
 
 void writeSurface(const std::filesystem::path& vtp, const TriangleSurface& surface,
-                  std::span<const PointArray> pointArrays)
-{
+                  std::span<const PointArray> pointArrays) {
     std::vector<double> xyz;
     xyz.reserve(3 * surface.points.size());
-    for (const auto& p : surface.points)
-        xyz.insert(xyz.end(), p.begin(), p.end());
+    for (const auto& p : surface.points) xyz.insert(xyz.end(), p.begin(), p.end());
     writePolyData(vtp, xyz, pointArrays, true, surface.triangles);
 }
 
-void writeSurface(const std::filesystem::path& vtp,
-                  std::span<const std::array<double, 9>> triangles)
-{
+void writeSurface(const std::filesystem::path& vtp, std::span<const std::array<double, 9>> triangles) {
     // Unshared corners keep this a plain copy; ParaView does not need merged points.
     TriangleSurface surface;
     surface.points.reserve(3 * triangles.size());
     surface.triangles.reserve(triangles.size());
     for (const auto& t : triangles) {
         const auto first = static_cast<std::int64_t>(surface.points.size());
-        for (std::size_t c = 0; c < 3; ++c)
-            surface.points.push_back({t[3 * c], t[3 * c + 1], t[3 * c + 2]});
+        for (std::size_t c = 0; c < 3; ++c) surface.points.push_back({t[3 * c], t[3 * c + 1], t[3 * c + 2]});
         surface.triangles.push_back({first, first + 1, first + 2});
     }
     writeSurface(vtp, surface);

@@ -41,26 +41,25 @@ struct CellBox {
 };
 
 // One .vti with the whole grid (serial runs and tools). Throws tabletsim::Error naming the file.
-void writeImageData(const std::filesystem::path& vti, const ImageGrid& grid,
-                    std::span<const CellField> fields);
+void writeImageData(const std::filesystem::path& vti, const ImageGrid& grid, std::span<const CellField> fields);
 
 // One piece of a partitioned grid: `fields` hold only the cells of `piece`.
-void writeImageDataPiece(const std::filesystem::path& vti, const ImageGrid& whole,
-                         const CellBox& piece, std::span<const CellField> fields);
+void writeImageDataPiece(const std::filesystem::path& vti, const ImageGrid& whole, const CellBox& piece,
+                         std::span<const CellField> fields);
 
 // "<dir>/<stem>_<rank>.vti" for "<dir>/<stem>.pvti": the pieces sit beside the summary.
 std::filesystem::path pieceFileName(const std::filesystem::path& pvti, int rank);
 
 // The .pvti summary that references pieceFileName(pvti, r) for r = 0..pieces.size()-1; only the
 // names, components and precision of `fields` are used.
-void writeImageDataSummary(const std::filesystem::path& pvti, const ImageGrid& whole,
-                           std::span<const CellBox> pieces, std::span<const CellField> fields);
+void writeImageDataSummary(const std::filesystem::path& pvti, const ImageGrid& whole, std::span<const CellBox> pieces,
+                           std::span<const CellField> fields);
 
 // Collective over comm (plain MPI, no vtkMPIController): every rank writes its piece, then rank 0
 // writes the .pvti once all pieces exist. Works with one rank. If any rank fails, every rank
 // throws, so no rank goes on alone.
-void writeImageData(MPI_Comm comm, const std::filesystem::path& pvti, const ImageGrid& whole,
-                    const CellBox& local, std::span<const CellField> fields);
+void writeImageData(MPI_Comm comm, const std::filesystem::path& pvti, const ImageGrid& whole, const CellBox& local,
+                    std::span<const CellField> fields);
 
 // A per-point array for .vtp output: components * point count values, components adjacent.
 struct PointArray {
@@ -82,7 +81,6 @@ struct TriangleSurface {
 void writeSurface(const std::filesystem::path& vtp, const TriangleSurface& surface,
                   std::span<const PointArray> pointArrays = {});
 // Triangle soup (x0,y0,z0, x1,y1,z1, x2,y2,z2 per triangle), as read from STL.
-void writeSurface(const std::filesystem::path& vtp,
-                  std::span<const std::array<double, 9>> triangles);
+void writeSurface(const std::filesystem::path& vtp, std::span<const std::array<double, 9>> triangles);
 
 } // namespace tabletsim::io

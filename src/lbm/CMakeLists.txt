@@ -1,3 +1,6 @@
 tabletsim_library(lbm
-  SOURCES FluidSettings.cpp
+  SOURCES FluidSettings.cpp Kernels.cpp
   DEPENDS tabletsim::core)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(tabletsim_lbm PUBLIC OpenMP::OpenMP_CXX)
+endif()

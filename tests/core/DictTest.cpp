@@ -51,8 +51,8 @@ TEST(Dict, ReadsValuesOverDefaults) {
 }
 
 TEST(Dict, UnknownKeyNamesLineColumnPathAndValidKeys) {
-    const Dict d = Dict::parse("format: 1\nrpm: 75\nmedium:\n  densty: 1000\n", "system/fluid.yaml", defaults,
-                               "etc/fluid.yaml");
+    const Dict d =
+        Dict::parse("format: 1\nrpm: 75\nmedium:\n  densty: 1000\n", "system/fluid.yaml", defaults, "etc/fluid.yaml");
     const std::string m = errorOf([&] { readAll(d); });
     EXPECT_NE(m.find("system/fluid.yaml:4:3"), std::string::npos) << m;
     EXPECT_NE(m.find("unknown key 'medium.densty'"), std::string::npos) << m;
@@ -95,7 +95,8 @@ TEST(Dict, OutOfRangeGivesTheRange) {
 }
 
 TEST(Dict, UnknownTypeNameListsChoices) {
-    const Dict d = Dict::parse("format: 1\ncollision:\n  type: bgkk\n", "system/fluid.yaml", defaults, "etc/fluid.yaml");
+    const Dict d =
+        Dict::parse("format: 1\ncollision:\n  type: bgkk\n", "system/fluid.yaml", defaults, "etc/fluid.yaml");
     const std::string m = errorOf([&] { d.sub("collision").word("type", {"bgk", "trt", "regularized"}); });
     EXPECT_NE(m.find("system/fluid.yaml:3:9"), std::string::npos) << m;
     EXPECT_NE(m.find("key 'collision.type': unknown name 'bgkk'; valid choices: bgk, trt, regularized"),

@@ -2,28 +2,20 @@
 // warnings counted; the run ends with End.
 #include "core/Log.h"
 
+#include "TestSupport.h"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <iostream>
 #include <regex>
-#include <sstream>
 #include <thread>
 
 using namespace tabletsim;
-
-namespace {
-// Captures std::cout for the lifetime of the object.
-struct CaptureCout {
-    std::ostringstream text;
-    std::streambuf* old = std::cout.rdbuf(text.rdbuf());
-    ~CaptureCout() { std::cout.rdbuf(old); }
-};
-} // namespace
+using tabletsim::test::CaptureCout;
 
 TEST(Progress, PrintsAtTheIntervalWithRateMlupsPercentAndEta) {
     CaptureCout capture;
-    Progress progress(1.0, 1e6, 0.05);  // 1 s simulated, 1e6 cells, a line every 50 ms
+    Progress progress(1.0, 1e6, 0.05); // 1 s simulated, 1e6 cells, a line every 50 ms
     const auto start = std::chrono::steady_clock::now();
     int lines = 0;
     double firstAt = -1;
@@ -37,7 +29,8 @@ TEST(Progress, PrintsAtTheIntervalWithRateMlupsPercentAndEta) {
     const std::string out = capture.text.str();
     EXPECT_GE(lines, 3) << out;
     EXPECT_LT(firstAt, 0.05 + 0.02) << "the first line comes within one interval";
-    const std::regex line(R"(Time = [0-9.e+-]+ s  step [0-9]+  [0-9.]+ %  [0-9.]+ steps/s  [0-9.]+ MLUPS  ETA \d\d:\d\d:\d\d)");
+    const std::regex line(
+        R"(Time = [0-9.e+-]+ s  step [0-9]+  [0-9.]+ %  [0-9.]+ steps/s  [0-9.]+ MLUPS  ETA \d\d:\d\d:\d\d)");
     EXPECT_TRUE(std::regex_search(out, line)) << out;
 }
 
@@ -69,9 +62,10 @@ TEST(Log, BannerProgressAndEndInOneLog) {
     }
     Log::end();
     const std::string out = capture.text.str();
-    for (const char* field : {"Application   : spinUpFlow", "Version       : ", "(git ", "Command       : spinUpFlow -case c",
-                              "Date          : ", "Host          : ", "Ranks         : 2", "Case          : /tmp/c",
-                              "Libraries     : LIGGGHTS ", "VTK 9", "yaml-cpp 0.7", "MPI"})
+    for (const char* field :
+         {"Application   : spinUpFlow", "Version       : ", "(git ", "Command       : spinUpFlow -case c",
+          "Date          : ", "Host          : ", "Ranks         : 2", "Case          : /tmp/c",
+          "Libraries     : LIGGGHTS ", "VTK 9", "yaml-cpp 0.7", "MPI"})
         EXPECT_NE(out.find(field), std::string::npos) << field << "\n" << out;
     EXPECT_NE(out.find("Time = "), std::string::npos) << out;
     EXPECT_NE(out.find(" steps/s"), std::string::npos) << out;

@@ -1,23 +1,15 @@
 #include "core/TimeLoop.h"
 
+#include "TestSupport.h"
+
 #include <gtest/gtest.h>
 
-#include <iostream>
-#include <sstream>
 #include <thread>
 
 using namespace tabletsim;
 
-namespace {
-struct Quiet {
-    std::ostringstream text;
-    std::streambuf* old = std::cout.rdbuf(text.rdbuf());
-    ~Quiet() { std::cout.rdbuf(old); }
-};
-} // namespace
-
 TEST(TimeLoop, WritesAtEveryIntervalAndAtTheEnd) {
-    Quiet quiet;
+    test::CaptureCout quiet;
     Control control;
     const StageControl stage{1.0, 0.25};
     TimeLoop loop(0.0, 0, 0.01, stage, control);
@@ -35,7 +27,7 @@ TEST(TimeLoop, WritesAtEveryIntervalAndAtTheEnd) {
 }
 
 TEST(TimeLoop, ContinuesFromAStartTimeOnTheSameWriteGrid) {
-    Quiet quiet;
+    test::CaptureCout quiet;
     Control control;
     TimeLoop loop(0.5, 50, 0.01, StageControl{1.0, 0.25}, control);
     std::vector<double> writes;
@@ -47,9 +39,9 @@ TEST(TimeLoop, ContinuesFromAStartTimeOnTheSameWriteGrid) {
 }
 
 TEST(TimeLoop, MaxClockTimeWritesThenStops) {
-    Quiet quiet;
+    test::CaptureCout quiet;
     Control control;
-    control.maxClockTime = 0.05;  // s of wall time
+    control.maxClockTime = 0.05; // s of wall time
     TimeLoop loop(0.0, 0, 0.01, StageControl{1000.0, 500.0}, control);
     long long steps = 0;
     bool wroteLast = false;

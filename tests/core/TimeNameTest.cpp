@@ -11,12 +11,12 @@ TEST(TimeName, OpenFoamStyle) {
     EXPECT_EQ(timeName(1.25), "1.25");
     EXPECT_EQ(timeName(10.0), "10");
     EXPECT_EQ(timeName(1e-5), "1e-05");
-    EXPECT_EQ(timeName(0.1 + 0.2), "0.3");  // round-off does not leak into the name
+    EXPECT_EQ(timeName(0.1 + 0.2), "0.3"); // round-off does not leak into the name
 }
 
 TEST(TimeName, PrecisionRaisedOnlyWhenNamesCollide) {
     const std::vector<double> existing{1.0, 1.0000001};
-    EXPECT_EQ(timeName(1.0000001), timeName(1.0));  // at 6 digits both are "1"
+    EXPECT_EQ(timeName(1.0000001), timeName(1.0)); // at 6 digits both are "1"
     const int p = distinctTimePrecision(1.0000001, existing);
     EXPECT_EQ(p, 8);
     EXPECT_EQ(timeName(1.0000001, p), "1.0000001");

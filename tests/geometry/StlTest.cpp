@@ -2,6 +2,7 @@
 #include "geometry/Stl.h"
 
 #include "TestShapes.h"
+#include "TestSupport.h"
 #include "core/Error.h"
 
 #include <gtest/gtest.h>
@@ -12,18 +13,14 @@
 
 using namespace tabletsim;
 using tabletsim::test::boxMesh;
-using tabletsim::test::scratchDir;
+using tabletsim::test::readFile;
+using tabletsim::test::TempDir;
 
 namespace {
 
 void writeFile(const std::filesystem::path& p, const std::string& data) {
     std::ofstream out(p, std::ios::binary);
     out << data;
-}
-
-std::string readFile(const std::filesystem::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 // The message of the InputError that f throws (fails the test when none is thrown).
@@ -52,7 +49,7 @@ endsolid cube
 } // namespace
 
 TEST(Stl, AsciiRoundTripIsExact) {
-    const auto dir = scratchDir("asciiRoundTrip");
+    const TempDir dir;
     const TriangleMesh cube = boxMesh({0.1, -0.2, 1.0 / 3.0}, {0.7, 0.35, 1.25}, "my cube");
     writeStl(dir / "cube.stl", cube, StlFormat::ascii);
     EXPECT_FALSE(std::filesystem::exists(dir / "cube.stl.tmp"));
@@ -64,7 +61,7 @@ TEST(Stl, AsciiRoundTripIsExact) {
 }
 
 TEST(Stl, BinaryRoundTripToFloatPrecision) {
-    const auto dir = scratchDir("binaryRoundTrip");
+    const TempDir dir;
     const TriangleMesh sphere = test::sphereMesh({0.01, 0.02, 0.03}, 0.005, 32, 16);
     writeStl(dir / "sphere.stl", sphere, StlFormat::binary);
     EXPECT_EQ(std::filesystem::file_size(dir / "sphere.stl"), 84 + 50 * sphere.triangles.size());
@@ -80,7 +77,7 @@ TEST(Stl, BinaryRoundTripToFloatPrecision) {
 }
 
 TEST(Stl, SeveralSolidsGoIntoOneMesh) {
-    const auto dir = scratchDir("severalSolids");
+    const TempDir dir;
     writeStl(dir / "a.stl", boxMesh({0, 0, 0}, {1, 1, 1}, "first"), StlFormat::ascii);
     writeStl(dir / "b.stl", boxMesh({2, 0, 0}, {3, 1, 1}, "second"), StlFormat::ascii);
     writeFile(dir / "both.stl", readFile(dir / "a.stl") + readFile(dir / "b.stl"));
@@ -91,7 +88,7 @@ TEST(Stl, SeveralSolidsGoIntoOneMesh) {
 }
 
 TEST(Stl, BinaryWhoseHeaderSaysSolidIsReadAsBinary) {
-    const auto dir = scratchDir("solidHeader");
+    const TempDir dir;
     TriangleMesh cube = boxMesh({0, 0, 0}, {1, 2, 3}, "solid cube exported by some CAD facet");
     writeStl(dir / "cube.stl", cube, StlFormat::binary);
     EXPECT_EQ(readFile(dir / "cube.stl").substr(0, 5), "solid");
@@ -101,7 +98,7 @@ TEST(Stl, BinaryWhoseHeaderSaysSolidIsReadAsBinary) {
 }
 
 TEST(Stl, BrokenFilesAreRefusedNamingTheFile) {
-    const auto dir = scratchDir("broken");
+    const TempDir dir;
     const auto good = dir / "good.stl";
     writeStl(good, boxMesh({0, 0, 0}, {1, 1, 1}), StlFormat::binary);
     const std::string data = readFile(good);
@@ -120,7 +117,7 @@ TEST(Stl, BrokenFilesAreRefusedNamingTheFile) {
 
     std::string withNan = data;
     const float nan = std::numeric_limits<float>::quiet_NaN();
-    std::memcpy(withNan.data() + 84 + 50 * 3 + 12 + 4, &nan, 4);  // triangle 3, vertex 1, y
+    std::memcpy(withNan.data() + 84 + 50 * 3 + 12 + 4, &nan, 4); // triangle 3, vertex 1, y
     const auto nanFile = dir / "nan.stl";
     writeFile(nanFile, withNan);
     msg = inputErrorOf([&] { readStl(nanFile); });
@@ -149,7 +146,7 @@ TEST(Stl, BrokenFilesAreRefusedNamingTheFile) {
 }
 
 TEST(Stl, AsciiErrorsGiveTheLine) {
-    const auto dir = scratchDir("asciiErrors");
+    const TempDir dir;
     auto refuse = [&](const std::string& from, const std::string& to) {
         std::string text = asciiCube;
         text.replace(text.find(from), from.size(), to);

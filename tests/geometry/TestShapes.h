@@ -1,11 +1,9 @@
 #pragma once
-// Small closed shapes and a scratch folder for the geometry tests.
+// Small closed shapes for the geometry tests.
 #include "geometry/Stl.h"
 
-#include <filesystem>
 #include <numbers>
 #include <string>
-#include <unistd.h>
 
 namespace tabletsim::test {
 
@@ -54,14 +52,6 @@ inline TriangleMesh sphereMesh(const Vec3& c, double r, int around = 256, int ri
         }
     orientOutward(mesh, c);
     return mesh;
-}
-
-// A fresh folder per test under the system temporary directory.
-inline std::filesystem::path scratchDir(const std::string& test) {
-    const auto dir = std::filesystem::temp_directory_path() / ("tabletsim-geometry-" + std::to_string(::getpid())) / test;
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    return dir;
 }
 
 } // namespace tabletsim::test

@@ -6,12 +6,12 @@
 #include "core/Error.h"
 #include "geometry/Voxelise.h"
 
+#include "TestSupport.h"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <numbers>
 #include <numeric>
@@ -23,8 +23,7 @@ namespace {
 constexpr double pi = std::numbers::pi;
 
 std::string defaultsText() {
-    std::ifstream in(std::string(TABLETSIM_SOURCE_DIR) + "/etc/geometry.yaml");
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    return test::readFile(std::string(TABLETSIM_SOURCE_DIR) + "/etc/geometry.yaml");
 }
 
 UspDimensions readDims(const std::string& user, std::vector<std::string>& warnings) {
@@ -56,14 +55,15 @@ TEST(UspGeometry, DefaultsAreUspNominalWithoutWarnings) {
     EXPECT_DOUBLE_EQ(d.bladeClearance, nominal.bladeClearance);
     EXPECT_EQ(d.segments, nominal.segments);
     EXPECT_NEAR(d.punchDiameter(), 0.010 - 4e-5, 1e-15);
-    EXPECT_NEAR(d.bladeSideLength(), 0.0015, 1e-4);  // USP numbers: about 1.5 mm of vertical side
+    EXPECT_NEAR(d.bladeSideLength(), 0.0015, 1e-4); // USP numbers: about 1.5 mm of vertical side
 }
 
 TEST(UspGeometry, OutOfToleranceGivesAWarningNamingTheKey) {
     std::vector<std::string> warnings;
     readDims("vessel: {diameter: 0.110}\npaddle: {bladeThickness: 0.0055}\n", warnings);
     ASSERT_EQ(warnings.size(), 2u);
-    EXPECT_NE(warnings[0].find("vessel.diameter = 0.11 m is outside the USP <711> range 0.098–0.106 m"), std::string::npos)
+    EXPECT_NE(warnings[0].find("vessel.diameter = 0.11 m is outside the USP <711> range 0.098–0.106 m"),
+              std::string::npos)
         << warnings[0];
     EXPECT_NE(warnings[0].find("system/geometry.yaml:2:"), std::string::npos) << warnings[0];
     EXPECT_NE(warnings[1].find("paddle.bladeThickness"), std::string::npos) << warnings[1];
@@ -75,9 +75,9 @@ TEST(UspGeometry, ImpossibleDimensionsAreInputErrors) {
     EXPECT_NE(msg.find("arcRadius"), std::string::npos) << msg;
     msg = inputErrorOf("vessel: {fillVolume: 2.0e-3}\n");
     EXPECT_NE(msg.find("vessel.fillVolume"), std::string::npos) << msg;
-    msg = inputErrorOf("vessel: {fillVolume: 1.0e-4}\n");  // blade above the liquid
+    msg = inputErrorOf("vessel: {fillVolume: 1.0e-4}\n"); // blade above the liquid
     EXPECT_NE(msg.find("liquid surface"), std::string::npos) << msg;
-    msg = inputErrorOf("paddle: {bladeClearance: 0.002}\n");  // blade corners in the hemisphere wall
+    msg = inputErrorOf("paddle: {bladeClearance: 0.002}\n"); // blade corners in the hemisphere wall
     EXPECT_NE(msg.find("does not fit"), std::string::npos) << msg;
     msg = inputErrorOf("paddle: {topChord: 0.03}\n");
     EXPECT_NE(msg.find("paddle.bottomChord"), std::string::npos) << msg;
@@ -92,7 +92,7 @@ TEST(UspGeometry, FillHeight) {
     const double h = fillHeight(d);
     EXPECT_NEAR(liquidVolume(d, h), 9e-4, 1e-15);
     EXPECT_NEAR(h, 0.05 + (9e-4 - 2.0 / 3.0 * pi * 0.05 * 0.05 * 0.05) / (pi * 0.05 * 0.05), 1e-12);
-    d.fillVolume = 1e-4;  // below the hemisphere's top: spherical cap
+    d.fillVolume = 1e-4; // below the hemisphere's top: spherical cap
     const double cap = fillHeight(d);
     EXPECT_LT(cap, d.vesselRadius());
     EXPECT_NEAR(pi * cap * cap * (3 * 0.05 - cap) / 3, 1e-4, 1e-16);
@@ -122,7 +122,8 @@ TEST(UspGeometry, VoxelisedVesselHoldsTheFillVolume) {
     const UspDimensions d;
     const double dx = 1e-3, R = d.vesselRadius(), h = fillHeight(d);
     const int nxy = int(std::ceil(2 * R / dx)) + 6;
-    const LatticeBox box{{-R - 3 * dx + 0.37 * dx, -R - 3 * dx + 0.61 * dx, -2 * dx + 0.13 * dx}, dx,
+    const LatticeBox box{{-R - 3 * dx + 0.37 * dx, -R - 3 * dx + 0.61 * dx, -2 * dx + 0.13 * dx},
+                         dx,
                          {nxy, nxy, int(std::ceil(h / dx)) + 4}};
     const auto start = std::chrono::steady_clock::now();
     const auto fraction = insideFraction(vesselMesh(d), box, 4, h);
@@ -130,8 +131,8 @@ TEST(UspGeometry, VoxelisedVesselHoldsTheFillVolume) {
     const double volume = std::accumulate(fraction.begin(), fraction.end(), 0.0) * dx * dx * dx;
     const double error = volume / liquidVolume(d, h) - 1;
     std::cout << "vessel at 1 mm, fill height " << h << " m: voxel volume " << volume << " m³, analytic "
-              << liquidVolume(d, h) << " m³, relative error " << error << " (" << box.cells() << " cells, "
-              << seconds << " s)\n";
+              << liquidVolume(d, h) << " m³, relative error " << error << " (" << box.cells() << " cells, " << seconds
+              << " s)\n";
     EXPECT_LT(std::abs(error), 5e-3);
 }
 
@@ -151,9 +152,10 @@ TEST(UspGeometry, PaddleShellsAreClosedAndVoxeliseToTheirUnion) {
     EXPECT_NEAR(front / area, 1.0, 1e-4);
     const double dx = 0.5e-3;
     const Bounds b = paddle.bounds();
-    const LatticeBox box{{b.min.x - 2.3 * dx, b.min.y - 2.7 * dx, b.min.z - 1.1 * dx}, dx,
-                         {int((b.max.x - b.min.x) / dx) + 6, int((b.max.y - b.min.y) / dx) + 6,
-                          int((b.max.z - b.min.z) / dx) + 4}};
+    const LatticeBox box{
+        {b.min.x - 2.3 * dx, b.min.y - 2.7 * dx, b.min.z - 1.1 * dx},
+        dx,
+        {int((b.max.x - b.min.x) / dx) + 6, int((b.max.y - b.min.y) / dx) + 6, int((b.max.z - b.min.z) / dx) + 4}};
     const auto fraction = insideFraction(paddle, box);
     const double volume = std::accumulate(fraction.begin(), fraction.end(), 0.0) * dx * dx * dx;
     const double error = volume / exact - 1;
@@ -171,7 +173,7 @@ TEST(UspGeometry, DieAndPunch) {
     ASSERT_FALSE(punch.triangles.empty());
     for (const Triangle& t : die.triangles) {
         const Vec3 c = (t.v[0] + t.v[1] + t.v[2]) / 3.0;
-        EXPECT_LT(t.normal.x * c.x + t.normal.y * c.y, 0.0);  // towards the axis
+        EXPECT_LT(t.normal.x * c.x + t.normal.y * c.y, 0.0); // towards the axis
         EXPECT_NEAR(t.normal.z, 0.0, 1e-12);
     }
     const Bounds db = die.bounds();
@@ -188,13 +190,11 @@ TEST(UspGeometry, DieAndPunch) {
 
 TEST(UspGeometry, VesselSurvivesABinaryStlRoundTrip) {
     // Single precision keeps shared vertices identical, so the file is still closed.
-    const auto dir = std::filesystem::temp_directory_path() / "tabletsim-geometry-vessel";
-    std::filesystem::create_directories(dir);
+    const test::TempDir dir;
     const UspDimensions d;
     writeStl(dir / "vessel.stl", vesselMesh(d), StlFormat::binary);
     const TriangleMesh back = readStl(dir / "vessel.stl");
     EXPECT_EQ(back.name, "vessel");
     EXPECT_NO_THROW(checkClosed(back, (dir / "vessel.stl").string()));
     EXPECT_NEAR(closedVolume(back) / liquidVolume(d, d.vesselHeight), 1.0, 1e-4);
-    std::filesystem::remove_all(dir);
 }

@@ -81,7 +81,7 @@ TEST(Voxelise, OverlappingShellsGiveTheirUnion) {
     const auto f = insideFraction(two, box);
     EXPECT_NEAR(insideVolume(f, box), 2 * 0.008 - 0.001, 1e-9);
     for (float v : f) ASSERT_LE(v, 1.0f);
-    EXPECT_FLOAT_EQ(f[box.index(3, 3, 3)], 1.0f);  // inside both
+    EXPECT_FLOAT_EQ(f[box.index(3, 3, 3)], 1.0f); // inside both
 }
 
 TEST(Voxelise, MeshOutsideTheLatticeStillCounts) {

@@ -1,45 +1,34 @@
 #include "io/CsvWriter.h"
 
-#include "TempDir.h"
+#include "TestSupport.h"
 
 #include <fstream>
 
 using namespace tabletsim::io;
-using tabletsim::io::test::expectErrorContaining;
+namespace test = tabletsim::test;
+using test::expectErrorContaining;
+using test::readFile;
 
-namespace {
-
-std::string slurp(const std::filesystem::path& p)
-{
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-} // namespace
-
-TEST(CsvWriter, HeaderAndRowsAreOnDiskAfterEachRow)
-{
+TEST(CsvWriter, HeaderAndRowsAreOnDiskAfterEachRow) {
     test::TempDir dir;
     const auto file = dir / "torque.csv";
     CsvWriter csv(file, {"time [s]", "torque [N m]", "label, quoted \"x\""});
-    EXPECT_EQ(slurp(file), "time [s],torque [N m],\"label, quoted \"\"x\"\"\"\n");
+    EXPECT_EQ(readFile(file), "time [s],torque [N m],\"label, quoted \"\"x\"\"\"\n");
     csv.row({0.1, 1.0 / 3.0, -2e-12});
     // Flushed: readable while the writer is still open.
-    EXPECT_EQ(slurp(file), "time [s],torque [N m],\"label, quoted \"\"x\"\"\"\n"
-                           "0.1,0.3333333333333333,-2e-12\n");
+    EXPECT_EQ(readFile(file), "time [s],torque [N m],\"label, quoted \"\"x\"\"\"\n"
+                              "0.1,0.3333333333333333,-2e-12\n");
     expectErrorContaining([&] { csv.row({1.0}); }, {"torque.csv", "1 values for 3 columns"});
 }
 
-TEST(CsvWriter, ModesForExistingFiles)
-{
+TEST(CsvWriter, ModesForExistingFiles) {
     test::TempDir dir;
     const auto file = dir / "release.csv";
     {
         CsvWriter csv(file, {"time [s]", "released [-]"});
         csv.row({0.0, 0.0});
     }
-    expectErrorContaining([&] { CsvWriter(file, {"time [s]", "released [-]"}); },
-                          {"release.csv", "exists"});
+    expectErrorContaining([&] { CsvWriter(file, {"time [s]", "released [-]"}); }, {"release.csv", "exists"});
 
     // A killed run's partial last row is cut before the continued run appends.
     std::ofstream(file, std::ios::app) << "1.0,0.0";
@@ -47,14 +36,16 @@ TEST(CsvWriter, ModesForExistingFiles)
         CsvWriter csv(file, {"time [s]", "released [-]"}, CsvWriter::Mode::append);
         csv.row({1.0, 0.25});
     }
-    EXPECT_EQ(slurp(file), "time [s],released [-]\n0,0\n1,0.25\n");
+    EXPECT_EQ(readFile(file), "time [s],released [-]\n0,0\n1,0.25\n");
 
     expectErrorContaining(
-        [&] { CsvWriter(file, {"time [s]", "mass [kg]"}, CsvWriter::Mode::append); },
+        [&] {
+            CsvWriter(file, {"time [s]", "mass [kg]"}, CsvWriter::Mode::append);
+        },
         {"release.csv", "has columns \"time [s],released [-]\""});
 
     CsvWriter fresh(file, {"time [s]"}, CsvWriter::Mode::overwrite);
-    EXPECT_EQ(slurp(file), "time [s]\n");
+    EXPECT_EQ(readFile(file), "time [s]\n");
     CsvWriter created(dir / "new.csv", {"time [s]"}, CsvWriter::Mode::append);
-    EXPECT_EQ(slurp(dir / "new.csv"), "time [s]\n");
+    EXPECT_EQ(readFile(dir / "new.csv"), "time [s]\n");
 }

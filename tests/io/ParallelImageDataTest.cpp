@@ -2,7 +2,7 @@
 // with 2 ranks (tests/io/CMakeLists.txt).
 #include "io/VtkWriters.h"
 
-#include "TempDir.h"
+#include "TestSupport.h"
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -22,15 +22,15 @@ public:
     void SetUp() override { MPI_Init(nullptr, nullptr); }
     void TearDown() override { MPI_Finalize(); }
 };
-[[maybe_unused]] auto* const mpiEnvironment =
-    ::testing::AddGlobalTestEnvironment(new MpiEnvironment);
+[[maybe_unused]] auto* const mpiEnvironment = ::testing::AddGlobalTestEnvironment(new MpiEnvironment);
 
-double solidFraction(int i, int j, int k) { return 0.001 * i + 0.01 * j + 0.1 * k; }
+double solidFraction(int i, int j, int k) {
+    return 0.001 * i + 0.01 * j + 0.1 * k;
+}
 
 } // namespace
 
-TEST(ParallelImageData, EveryRankWritesItsSlabAndRankZeroTheSummary)
-{
+TEST(ParallelImageData, EveryRankWritesItsSlabAndRankZeroTheSummary) {
     int rank = 0;
     int size = 1;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
@@ -39,10 +39,7 @@ TEST(ParallelImageData, EveryRankWritesItsSlabAndRankZeroTheSummary)
     // One folder for all ranks: named after rank 0's pid.
     int pid = static_cast<int>(::getpid());
     MPI_Bcast(&pid, 1, MPI_INT, 0, MPI_COMM_WORLD);
-    const auto dir = std::filesystem::temp_directory_path() /
-                     ("tabletsim-io-mpi-" + std::to_string(pid));
-    if (rank == 0)
-        std::filesystem::create_directories(dir);
+    const tabletsim::test::TempDir dir(pid, rank == 0);
     MPI_Barrier(MPI_COMM_WORLD);
 
     // Slabs along z, 2 cells per rank.
@@ -51,8 +48,7 @@ TEST(ParallelImageData, EveryRankWritesItsSlabAndRankZeroTheSummary)
     std::vector<double> phi;
     for (int k = local.lo[2]; k < local.hi[2]; ++k)
         for (int j = 0; j < 2; ++j)
-            for (int i = 0; i < 3; ++i)
-                phi.push_back(solidFraction(i, j, k));
+            for (int i = 0; i < 3; ++i) phi.push_back(solidFraction(i, j, k));
     const std::vector<CellField> fields{{"solidFraction [-]", 1, phi.data()}};
     const auto pvti = dir / "solid.pvti";
     writeImageData(MPI_COMM_WORLD, pvti, whole, local, fields);
@@ -67,19 +63,14 @@ TEST(ParallelImageData, EveryRankWritesItsSlabAndRankZeroTheSummary)
         ASSERT_NE(a, nullptr);
         for (int k = 0; k < 2 * size; ++k)
             for (int j = 0; j < 2; ++j)
-                for (int i = 0; i < 3; ++i)
-                    EXPECT_EQ(a->GetComponent(i + 3 * (j + 2 * k), 0), solidFraction(i, j, k));
+                for (int i = 0; i < 3; ++i) EXPECT_EQ(a->GetComponent(i + 3 * (j + 2 * k), 0), solidFraction(i, j, k));
     }
 
     // A rank with a bad box makes every rank throw, none hangs.
     CellBox bad = local;
-    if (rank == size - 1)
-        bad.hi[0] = 99;
-    EXPECT_THROW(writeImageData(MPI_COMM_WORLD, dir / "bad.pvti", whole, bad, fields),
-                 tabletsim::Error);
+    if (rank == size - 1) bad.hi[0] = 99;
+    EXPECT_THROW(writeImageData(MPI_COMM_WORLD, dir / "bad.pvti", whole, bad, fields), tabletsim::Error);
     EXPECT_FALSE(std::filesystem::exists(dir / "bad.pvti"));
 
-    MPI_Barrier(MPI_COMM_WORLD);
-    if (rank == 0)
-        std::filesystem::remove_all(dir);
+    MPI_Barrier(MPI_COMM_WORLD); // rank 0 removes the folder once every rank is done with it
 }

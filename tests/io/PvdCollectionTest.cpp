@@ -1,6 +1,6 @@
 #include "io/PvdCollection.h"
 
-#include "TempDir.h"
+#include "TestSupport.h"
 
 #include <vtkNew.h>
 #include <vtkXMLDataElement.h>
@@ -9,10 +9,10 @@
 #include <fstream>
 
 using namespace tabletsim::io;
-using tabletsim::io::test::expectErrorContaining;
+namespace test = tabletsim::test;
+using test::expectErrorContaining;
 
-TEST(PvdCollection, EveryStepStaysLoadable)
-{
+TEST(PvdCollection, EveryStepStaysLoadable) {
     test::TempDir dir;
     const auto pvd = dir / "dissolveTablet.pvd";
     PvdCollection collection(pvd);
@@ -46,13 +46,11 @@ TEST(PvdCollection, EveryStepStaysLoadable)
     EXPECT_STREQ(c->GetNestedElement(7)->GetAttribute("file"), "3/paddle.vtp");
 }
 
-TEST(PvdCollection, RestartDropsLaterEntriesAndAppends)
-{
+TEST(PvdCollection, RestartDropsLaterEntriesAndAppends) {
     test::TempDir dir;
     const auto pvd = dir / "run.pvd";
     PvdCollection first(pvd);
-    for (double t : {0.5, 1.0, 1.5, 2.0})
-        first.add(t, "t/fields.vti");
+    for (double t : {0.5, 1.0, 1.5, 2.0}) first.add(t, "t/fields.vti");
 
     PvdCollection restarted = PvdCollection::loadOrCreate(pvd);
     restarted.dropAfter(1.0);
@@ -66,20 +64,16 @@ TEST(PvdCollection, RestartDropsLaterEntriesAndAppends)
     EXPECT_TRUE(PvdCollection::loadOrCreate(dir / "new.pvd").entries().empty());
 }
 
-TEST(PvdCollection, RefusesWhatIsNotACollection)
-{
+TEST(PvdCollection, RefusesWhatIsNotACollection) {
     test::TempDir dir;
-    expectErrorContaining([&] { PvdCollection::load(dir / "absent.pvd"); },
-                          {"absent.pvd", "does not exist"});
+    expectErrorContaining([&] { PvdCollection::load(dir / "absent.pvd"); }, {"absent.pvd", "does not exist"});
     std::ofstream(dir / "broken.pvd") << "<VTKFile type=\"Collection\"><Collection>";
-    expectErrorContaining([&] { PvdCollection::load(dir / "broken.pvd"); },
-                          {"broken.pvd", "not valid XML"});
+    expectErrorContaining([&] { PvdCollection::load(dir / "broken.pvd"); }, {"broken.pvd", "not valid XML"});
     std::ofstream(dir / "image.pvd") << "<VTKFile type=\"ImageData\"></VTKFile>";
     expectErrorContaining([&] { PvdCollection::load(dir / "image.pvd"); },
                           {"image.pvd", "not a VTKFile of type Collection"});
     std::ofstream(dir / "time.pvd")
         << "<VTKFile type=\"Collection\"><Collection><DataSet timestep=\"soon\" file=\"a.vti\"/>"
            "</Collection></VTKFile>";
-    expectErrorContaining([&] { PvdCollection::load(dir / "time.pvd"); },
-                          {"time.pvd", "timestep=\"soon\""});
+    expectErrorContaining([&] { PvdCollection::load(dir / "time.pvd"); }, {"time.pvd", "timestep=\"soon\""});
 }

@@ -2,41 +2,35 @@
 
 #include "io/Checksum.h"
 
-#include "TempDir.h"
+#include "TestSupport.h"
 
 #include <fstream>
 #include <numeric>
 
 using namespace tabletsim::io;
-using tabletsim::io::test::expectErrorContaining;
+namespace test = tabletsim::test;
+using test::expectErrorContaining;
+using test::readFile;
 
 namespace {
 
-std::string slurp(const std::filesystem::path& p)
-{
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-void spit(const std::filesystem::path& p, const std::string& bytes)
-{
+void spit(const std::filesystem::path& p, const std::string& bytes) {
     std::ofstream(p, std::ios::binary | std::ios::trunc) << bytes;
 }
 
 } // namespace
 
-template <class T> class StateRoundTrip : public ::testing::Test {};
+template <class T>
+class StateRoundTrip : public ::testing::Test {};
 using StateTypes = ::testing::Types<float, double, std::int32_t, std::int64_t, std::uint8_t>;
 TYPED_TEST_SUITE(StateRoundTrip, StateTypes);
 
-TYPED_TEST(StateRoundTrip, ValuesAndExtents)
-{
+TYPED_TEST(StateRoundTrip, ValuesAndExtents) {
     test::TempDir dir;
     std::vector<TypeParam> data(3 * 4 * 5 * 2);
     for (std::size_t i = 0; i < data.size(); ++i)
         data[i] = static_cast<TypeParam>(i % 2 ? -static_cast<double>(i) / 3 : i);
-    if constexpr (std::is_unsigned_v<TypeParam>)
-        std::iota(data.begin(), data.end(), TypeParam{0});
+    if constexpr (std::is_unsigned_v<TypeParam>) std::iota(data.begin(), data.end(), TypeParam{0});
     const auto file = dir / "f.state";
     const WrittenFile written = writeState(file, "lbm.populations", data, {3, 4, 5, 2});
 
@@ -57,8 +51,7 @@ TYPED_TEST(StateRoundTrip, ValuesAndExtents)
     EXPECT_EQ(header.type, info.type);
 }
 
-TEST(StateFile, DefaultExtentsAreOneDimensional)
-{
+TEST(StateFile, DefaultExtentsAreOneDimensional) {
     test::TempDir dir;
     const std::vector<double> data{1.0, 2.0, 3.0};
     writeState(dir / "a", "x", data);
@@ -68,23 +61,20 @@ TEST(StateFile, DefaultExtentsAreOneDimensional)
     EXPECT_TRUE(readState<double>(dir / "e", "x").empty());
 }
 
-TEST(StateFile, WriteRefusesMismatchedExtents)
-{
+TEST(StateFile, WriteRefusesMismatchedExtents) {
     test::TempDir dir;
     const std::vector<float> data(10);
-    expectErrorContaining([&] { writeState(dir / "bad", "x", data, {3, 3, 1, 1}); },
-                          {"bad", "do not match 10"});
+    expectErrorContaining([&] { writeState(dir / "bad", "x", data, {3, 3, 1, 1}); }, {"bad", "do not match 10"});
     EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
 }
 
 class StateRefusal : public ::testing::Test {
 protected:
-    void SetUp() override
-    {
+    void SetUp() override {
         std::vector<float> data(1000);
         std::iota(data.begin(), data.end(), 0.5f);
         writeState(file, "lbm.populations", data, {10, 10, 10, 1});
-        bytes = slurp(file);
+        bytes = readFile(file);
     }
     test::TempDir dir;
     std::filesystem::path file = dir / "populations.state";
@@ -93,38 +83,31 @@ protected:
     const std::size_t headerBytes = 24 + 15 + 48;
 };
 
-TEST_F(StateRefusal, MissingFile)
-{
-    expectErrorContaining([&] { readState<float>(dir / "nothing", "lbm.populations"); },
-                          {"nothing", "does not exist"});
+TEST_F(StateRefusal, MissingFile) {
+    expectErrorContaining([&] { readState<float>(dir / "nothing", "lbm.populations"); }, {"nothing", "does not exist"});
 }
 
-TEST_F(StateRefusal, WrongMagic)
-{
+TEST_F(StateRefusal, WrongMagic) {
     bytes[1] = 'X';
     spit(file, bytes);
     expectErrorContaining([&] { readState<float>(file, "lbm.populations"); },
                           {file.string(), "not a tabletsim state file"});
     spit(file, "solver,time\n1,2\n and more text that is long enough for a header..........");
-    expectErrorContaining([&] { inspectState(file); },
-                          {file.string(), "not a tabletsim state file"});
+    expectErrorContaining([&] { inspectState(file); }, {file.string(), "not a tabletsim state file"});
 }
 
-TEST_F(StateRefusal, UnsupportedVersion)
-{
+TEST_F(StateRefusal, UnsupportedVersion) {
     bytes[8] = 2;
     spit(file, bytes);
     expectErrorContaining([&] { readState<float>(file, "lbm.populations"); },
                           {file.string(), "unsupported format version 2"});
 }
 
-TEST_F(StateRefusal, Truncated)
-{
+TEST_F(StateRefusal, Truncated) {
     ASSERT_EQ(bytes.size(), headerBytes + 4000 + 8);
     // Inside the magic, the fixed prefix, the kind, the extents, the payload, the checksum.
-    for (std::size_t cut : {std::size_t{0}, std::size_t{3}, std::size_t{8}, std::size_t{20},
-                            std::size_t{30}, std::size_t{50}, headerBytes - 1, headerBytes,
-                            headerBytes + 2001, bytes.size() - 1}) {
+    for (std::size_t cut : {std::size_t{0}, std::size_t{3}, std::size_t{8}, std::size_t{20}, std::size_t{30},
+                            std::size_t{50}, headerBytes - 1, headerBytes, headerBytes + 2001, bytes.size() - 1}) {
         SCOPED_TRACE("cut at " + std::to_string(cut));
         spit(file, bytes.substr(0, cut));
         expectErrorContaining([&] { readState<float>(file, "lbm.populations"); },
@@ -136,15 +119,12 @@ TEST_F(StateRefusal, Truncated)
                           {"expected " + std::to_string(bytes.size()) + " bytes"});
 }
 
-TEST_F(StateRefusal, TrailingData)
-{
+TEST_F(StateRefusal, TrailingData) {
     spit(file, bytes + "x");
-    expectErrorContaining([&] { readState<float>(file, "lbm.populations"); },
-                          {file.string(), "trailing data"});
+    expectErrorContaining([&] { readState<float>(file, "lbm.populations"); }, {file.string(), "trailing data"});
 }
 
-TEST_F(StateRefusal, FlippedPayloadByte)
-{
+TEST_F(StateRefusal, FlippedPayloadByte) {
     bytes[headerBytes + 1234] ^= 0x10;
     spit(file, bytes);
     // The header is intact, so only the checksum can tell.
@@ -153,28 +133,23 @@ TEST_F(StateRefusal, FlippedPayloadByte)
                           {file.string(), "corrupted: checksum", "expected"});
 }
 
-TEST_F(StateRefusal, FlippedChecksumByte)
-{
+TEST_F(StateRefusal, FlippedChecksumByte) {
     bytes.back() ^= 0x01;
     spit(file, bytes);
-    expectErrorContaining([&] { readState<float>(file, "lbm.populations"); },
-                          {file.string(), "corrupted: checksum"});
+    expectErrorContaining([&] { readState<float>(file, "lbm.populations"); }, {file.string(), "corrupted: checksum"});
 }
 
-TEST_F(StateRefusal, WrongKind)
-{
+TEST_F(StateRefusal, WrongKind) {
     expectErrorContaining([&] { readState<float>(file, "lbm.solidFraction"); },
                           {file.string(), "holds 'lbm.populations', expected 'lbm.solidFraction'"});
 }
 
-TEST_F(StateRefusal, WrongPrecision)
-{
+TEST_F(StateRefusal, WrongPrecision) {
     expectErrorContaining([&] { readState<double>(file, "lbm.populations"); },
                           {file.string(), "holds fp32, expected fp64"});
     std::vector<double> wide(4, 1.0);
     writeState(file, "lbm.populations", wide);
     expectErrorContaining([&] { readState<float>(file, "lbm.populations"); },
                           {file.string(), "holds fp64, expected fp32"});
-    expectErrorContaining([&] { readState<std::int64_t>(file, "lbm.populations"); },
-                          {"holds fp64, expected int64"});
+    expectErrorContaining([&] { readState<std::int64_t>(file, "lbm.populations"); }, {"holds fp64, expected int64"});
 }

@@ -1,8 +1,10 @@
 // Time folders: names, time.yaml, atomic commit, fault in the middle of a write, checksum
 // refusal of a damaged state file, startFrom.
+#include "io/TimeFolder.h"
 #include "core/Error.h"
 #include "io/StateFile.h"
-#include "io/TimeFolder.h"
+
+#include "TestSupport.h"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -18,14 +20,7 @@ namespace fs = std::filesystem;
 namespace {
 
 struct TimeFolders : ::testing::Test {
-    fs::path dir;
-    void SetUp() override {
-        dir = fs::temp_directory_path() / ("tabletsim-timefolder-" + std::to_string(::getpid()) + "-" +
-                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir);
-        fs::create_directories(dir);
-    }
-    void TearDown() override { fs::remove_all(dir); }
+    test::TempDir dir;
 
     // A folder at time t with two state files of n floats each.
     fs::path write(double t, std::size_t n = 1000) {
@@ -79,7 +74,7 @@ TEST_F(TimeFolders, UncommittedFolderIsRemovedAndIgnored) {
         io::TimeFolderWriter w(dir, 0.2);
         std::ofstream(w.path() / "partial") << "x";
         EXPECT_TRUE(fs::exists(dir / "0.2.tmp"));
-    }  // an exception unwinding here leaves nothing behind
+    } // an exception unwinding here leaves nothing behind
     EXPECT_FALSE(fs::exists(dir / "0.2.tmp"));
     ASSERT_EQ(io::listTimes(dir).size(), 1u);
 }
@@ -93,21 +88,21 @@ TEST_F(TimeFolders, FaultInTheMiddleLeavesLastCompleteFolderAndNextStartContinue
         setenv("TABLETSIM_FAULT_AT", "timeFolder.stateFile", 1);
         setenv("TABLETSIM_FAULT_COUNT", "1", 1);
         write(0.2);
-        std::_Exit(0);  // not reached
+        std::_Exit(0); // not reached
     }
     int status = 0;
     waitpid(child, &status, 0);
     ASSERT_TRUE(WIFEXITED(status));
     ASSERT_EQ(WEXITSTATUS(status), 86) << "the fault was not injected";
-    EXPECT_TRUE(fs::exists(dir / "0.2.tmp"));  // the half-written folder stays as .tmp
+    EXPECT_TRUE(fs::exists(dir / "0.2.tmp")); // the half-written folder stays as .tmp
     EXPECT_FALSE(fs::exists(dir / "0.2"));
 
-    Control control;  // startFrom: latestTime
+    Control control; // startFrom: latestTime
     const auto start = io::startTime(dir, control);
     ASSERT_TRUE(start);
     EXPECT_EQ(start->time, 0.1);
-    EXPECT_NO_THROW(io::readTimeInfo(start->folder));  // readable and its checksums hold
-    const fs::path again = write(0.2);  // the continued run writes 0.2 over the stale .tmp
+    EXPECT_NO_THROW(io::readTimeInfo(start->folder)); // readable and its checksums hold
+    const fs::path again = write(0.2);                // the continued run writes 0.2 over the stale .tmp
     EXPECT_FALSE(fs::exists(dir / "0.2.tmp"));
     EXPECT_NO_THROW(io::readTimeInfo(again));
     EXPECT_EQ(io::startTime(dir, control)->time, 0.2);
@@ -126,7 +121,7 @@ TEST_F(TimeFolders, FaultWhileRewritingATimeKeepsTheOldFolder) {
         int status = 0;
         waitpid(child, &status, 0);
         ASSERT_EQ(WEXITSTATUS(status), 86) << point;
-        const auto times = io::listTimes(dir);  // recovers the old folder if need be
+        const auto times = io::listTimes(dir); // recovers the old folder if need be
         ASSERT_EQ(times.size(), 1u) << point;
         EXPECT_NO_THROW(io::readTimeInfo(dir / "0.3")) << point;
     }

@@ -1,6 +1,6 @@
 #include "io/VtkWriters.h"
 
-#include "TempDir.h"
+#include "TestSupport.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -14,45 +14,43 @@
 #include <vtkXMLPolyDataReader.h>
 
 using namespace tabletsim::io;
-using tabletsim::io::test::expectErrorContaining;
+namespace test = tabletsim::test;
+using test::expectErrorContaining;
 
 namespace {
 
 constexpr ImageGrid grid{{-0.01, 0.02, 0.5}, 0.25e-3, {6, 4, 3}};
 
-std::size_t cellIndex(const std::array<int, 3>& n, int i, int j, int k)
-{
+std::size_t cellIndex(const std::array<int, 3>& n, int i, int j, int k) {
     return static_cast<std::size_t>(i + n[0] * (j + n[1] * k));
 }
 
 // Analytic fields, so any piece can be filled from global indices and checked against them.
-double pressure(int i, int j, int k) { return 100.0 * i + 10.0 * j + k + 0.125; }
-float velocity(int i, int j, int k, int c) { return static_cast<float>(i - 2 * j + 3 * k) + 0.5f * c; }
+double pressure(int i, int j, int k) {
+    return 100.0 * i + 10.0 * j + k + 0.125;
+}
+float velocity(int i, int j, int k, int c) {
+    return static_cast<float>(i - 2 * j + 3 * k) + 0.5f * c;
+}
 
 struct Fields {
     std::vector<double> p;
     std::vector<float> u;
-    std::vector<CellField> list() const
-    {
-        return {{"p [Pa]", 1, p.data()}, {"U [m/s]", 3, u.data()}};
-    }
+    std::vector<CellField> list() const { return {{"p [Pa]", 1, p.data()}, {"U [m/s]", 3, u.data()}}; }
 };
 
-Fields fill(const CellBox& box)
-{
+Fields fill(const CellBox& box) {
     Fields f;
     for (int k = box.lo[2]; k < box.hi[2]; ++k)
         for (int j = box.lo[1]; j < box.hi[1]; ++j)
             for (int i = box.lo[0]; i < box.hi[0]; ++i) {
                 f.p.push_back(pressure(i, j, k));
-                for (int c = 0; c < 3; ++c)
-                    f.u.push_back(velocity(i, j, k, c));
+                for (int c = 0; c < 3; ++c) f.u.push_back(velocity(i, j, k, c));
             }
     return f;
 }
 
-void expectWholeField(vtkImageData* image)
-{
+void expectWholeField(vtkImageData* image) {
     int extent[6];
     image->GetExtent(extent);
     EXPECT_EQ(extent[0], 0);
@@ -80,15 +78,13 @@ void expectWholeField(vtkImageData* image)
             for (int i = 0; i < 6; ++i) {
                 const auto id = static_cast<vtkIdType>(cellIndex(grid.cells, i, j, k));
                 EXPECT_EQ(p->GetComponent(id, 0), pressure(i, j, k));
-                for (int c = 0; c < 3; ++c)
-                    EXPECT_EQ(u->GetComponent(id, c), velocity(i, j, k, c));
+                for (int c = 0; c < 3; ++c) EXPECT_EQ(u->GetComponent(id, c), velocity(i, j, k, c));
             }
 }
 
 } // namespace
 
-TEST(ImageData, SerialRoundTrip)
-{
+TEST(ImageData, SerialRoundTrip) {
     test::TempDir dir;
     const Fields f = fill({{0, 0, 0}, grid.cells});
     const auto fields = f.list();
@@ -101,16 +97,14 @@ TEST(ImageData, SerialRoundTrip)
     expectWholeField(reader->GetOutput());
 }
 
-TEST(ImageData, TwoPiecesReadBackAsWholeField)
-{
+TEST(ImageData, TwoPiecesReadBackAsWholeField) {
     test::TempDir dir;
     // Split along y and z unevenly, as a 2-rank decomposition would.
     const std::vector<CellBox> pieces{{{0, 0, 0}, {6, 1, 3}}, {{0, 1, 0}, {6, 4, 3}}};
     const auto pvti = dir / "fields.pvti";
     for (int r = 0; r < 2; ++r) {
         const Fields f = fill(pieces[static_cast<std::size_t>(r)]);
-        writeImageDataPiece(pieceFileName(pvti, r), grid, pieces[static_cast<std::size_t>(r)],
-                            f.list());
+        writeImageDataPiece(pieceFileName(pvti, r), grid, pieces[static_cast<std::size_t>(r)], f.list());
     }
     writeImageDataSummary(pvti, grid, pieces, fill(pieces[0]).list());
     EXPECT_TRUE(std::filesystem::exists(dir / "fields_0.vti"));
@@ -122,33 +116,29 @@ TEST(ImageData, TwoPiecesReadBackAsWholeField)
     expectWholeField(reader->GetOutput());
 }
 
-TEST(ImageData, RefusesBadInput)
-{
+TEST(ImageData, RefusesBadInput) {
     test::TempDir dir;
     const Fields f = fill({{0, 0, 0}, grid.cells});
     std::vector<CellField> twice{{"p [Pa]", 1, f.p.data()}, {"p [Pa]", 1, f.p.data()}};
-    expectErrorContaining([&] { writeImageData(dir / "a.vti", grid, twice); },
-                          {"a.vti", "used twice"});
+    expectErrorContaining([&] { writeImageData(dir / "a.vti", grid, twice); }, {"a.vti", "used twice"});
     std::vector<CellField> tensor{{"tau [Pa]", 9, f.p.data()}};
-    expectErrorContaining([&] { writeImageData(dir / "b.vti", grid, tensor); },
-                          {"b.vti", "9 components"});
+    expectErrorContaining([&] { writeImageData(dir / "b.vti", grid, tensor); }, {"b.vti", "9 components"});
     expectErrorContaining(
-        [&] { writeImageDataPiece(dir / "c.vti", grid, {{0, 0, 0}, {7, 4, 3}}, f.list()); },
+        [&] {
+            writeImageDataPiece(dir / "c.vti", grid, {{0, 0, 0}, {7, 4, 3}}, f.list());
+        },
         {"c.vti", "axis 0"});
-    expectErrorContaining(
-        [&] { writeImageData(dir / "missing" / "d.vti", grid, f.list()); },
-        {"d.vti", "does not exist"});
+    expectErrorContaining([&] { writeImageData(dir / "missing" / "d.vti", grid, f.list()); },
+                          {"d.vti", "does not exist"});
 }
 
-TEST(Particles, RoundTrip)
-{
+TEST(Particles, RoundTrip) {
     test::TempDir dir;
     const std::vector<double> xyz{0.0, 0.1, 0.2, 1.0, 1.1, 1.2, 2.0, 2.1, 2.2, -3.0, 3.1, 3.2};
     const std::vector<double> radius{1e-4, 2e-4, 3e-4, 4e-4};
     const std::vector<std::int32_t> type{0, 1, 1, 2};
     std::vector<double> velocity(12);
-    for (std::size_t i = 0; i < velocity.size(); ++i)
-        velocity[i] = 0.01 * static_cast<double>(i);
+    for (std::size_t i = 0; i < velocity.size(); ++i) velocity[i] = 0.01 * static_cast<double>(i);
     const std::vector<PointArray> arrays{{"radius [m]", 1, std::span<const double>(radius)},
                                          {"type [-]", 1, std::span<const std::int32_t>(type)},
                                          {"velocity [m/s]", 3, std::span<const double>(velocity)}};
@@ -164,12 +154,10 @@ TEST(Particles, RoundTrip)
     for (vtkIdType i = 0; i < 4; ++i) {
         double p[3];
         poly->GetPoint(i, p);
-        for (int c = 0; c < 3; ++c)
-            EXPECT_EQ(p[c], xyz[static_cast<std::size_t>(3 * i + c)]);
+        for (int c = 0; c < 3; ++c) EXPECT_EQ(p[c], xyz[static_cast<std::size_t>(3 * i + c)]);
         EXPECT_EQ(poly->GetPointData()->GetArray("radius [m]")->GetComponent(i, 0),
                   radius[static_cast<std::size_t>(i)]);
-        EXPECT_EQ(poly->GetPointData()->GetArray("type [-]")->GetComponent(i, 0),
-                  type[static_cast<std::size_t>(i)]);
+        EXPECT_EQ(poly->GetPointData()->GetArray("type [-]")->GetComponent(i, 0), type[static_cast<std::size_t>(i)]);
         for (int c = 0; c < 3; ++c)
             EXPECT_EQ(poly->GetPointData()->GetArray("velocity [m/s]")->GetComponent(i, c),
                       velocity[static_cast<std::size_t>(3 * i + c)]);
@@ -182,8 +170,7 @@ TEST(Particles, RoundTrip)
                           {"bad.vtp", "radius [m]", "has 1 values, expected 4"});
 }
 
-TEST(Particles, NoParticles)
-{
+TEST(Particles, NoParticles) {
     test::TempDir dir;
     writeParticles(dir / "none.vtp", {});
     vtkNew<vtkXMLPolyDataReader> reader;
@@ -192,16 +179,13 @@ TEST(Particles, NoParticles)
     EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
 }
 
-TEST(Surface, IndexedAndSoup)
-{
+TEST(Surface, IndexedAndSoup) {
     test::TempDir dir;
     // A unit square in z=0 as two triangles sharing an edge.
-    const TriangleSurface square{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}},
-                                 {{0, 1, 2}, {0, 2, 3}}};
+    const TriangleSurface square{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, {{0, 1, 2}, {0, 2, 3}}};
     writeSurface(dir / "paddle.vtp", square);
-    const std::vector<std::array<double, 9>> soup{{0, 0, 0, 1, 0, 0, 1, 1, 0},
-                                                  {0, 0, 0, 1, 1, 0, 0, 1, 0},
-                                                  {0, 0, 1, 1, 0, 1, 1, 1, 1}};
+    const std::vector<std::array<double, 9>> soup{
+        {0, 0, 0, 1, 0, 0, 1, 1, 0}, {0, 0, 0, 1, 1, 0, 0, 1, 0}, {0, 0, 1, 1, 0, 1, 1, 1, 1}};
     writeSurface(dir / "soup.vtp", soup);
 
     vtkNew<vtkXMLPolyDataReader> reader;
@@ -233,6 +217,5 @@ TEST(Surface, IndexedAndSoup)
     EXPECT_EQ(p[2], 1.0);
 
     const TriangleSurface broken{{{0, 0, 0}}, {{0, 1, 2}}};
-    expectErrorContaining([&] { writeSurface(dir / "broken.vtp", broken); },
-                          {"broken.vtp", "point 1 of 1"});
+    expectErrorContaining([&] { writeSurface(dir / "broken.vtp", broken); }, {"broken.vtp", "point 1 of 1"});
 }

@@ -1,0 +1,25 @@
+#pragma once
+// BGK: one relaxation rate for every moment (Bhatnagar, Gross & Krook 1954; Qian et al. 1992).
+#include "lbm/CellUpdate.h"
+
+namespace tabletsim::lbm {
+
+struct Bgk {
+    static constexpr const char* name = "bgk";
+    static constexpr bool needsStress = false;
+
+    template <class T>
+    static inline void collide(Cell<T>& c, T omega, T /*magic*/, const T* F, bool forced) {
+        for (int i = 0; i < D3Q19::q; ++i) {
+            T post = c.f[i] - omega * (c.f[i] - c.feq[i]);
+            if (forced) {
+                T odd, even;
+                c.forceTerms(i, F, odd, even);
+                post += (T(1) - T(0.5) * omega) * (odd + even);
+            }
+            c.f[i] = post;
+        }
+    }
+};
+
+} // namespace tabletsim::lbm

@@ -1,0 +1,3 @@
+tabletsim_test(lbmTests
+  SOURCES FlowKernelTest.cpp
+  DEPENDS tabletsim::lbm)
