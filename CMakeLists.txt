@@ -16,6 +16,11 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 add_compile_options(-Wall -Wextra -Wpedantic)
 # sqrt stays scalar in vectorised loops unless errno is off (DESIGN.md §5b).
 add_compile_options($<$<CONFIG:Release>:-fno-math-errno>)
+# The kernels are built for the machine that runs them (AVX2/AVX-512 where present).
+option(TABLETSIM_NATIVE "compile for this machine's instruction set (-march=native)" ON)
+if(TABLETSIM_NATIVE)
+  add_compile_options(-march=native)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(TabletsimDependencies)

@@ -3,3 +3,6 @@
 # Voxelisation of the USP vessel at 0.5 mm (-quick: 1 mm); OMP_NUM_THREADS honoured.
 add_executable(voxeliseVessel voxeliseVessel.cpp)
 target_link_libraries(voxeliseVessel PRIVATE tabletsim::geometry)
+
+add_executable(lbmThroughput lbmThroughput.cpp)
+target_link_libraries(lbmThroughput PRIVATE tabletsim::lbm)

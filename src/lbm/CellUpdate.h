@@ -6,6 +6,8 @@
 #include "D3Q19.h"
 
 #include <cmath>
+#include <type_traits>
+#include <utility>
 
 namespace tabletsim::lbm {
 
@@ -17,9 +19,33 @@ struct KernelParameters {
     double force[3] = {0, 0, 0}; // body force density (lattice units)
 };
 
+// The element type of a GCC vector (a set of SIMD lanes), or T itself for a scalar.
+template <class T>
+struct ScalarOf {
+    using type = T;
+};
+template <class T>
+    requires requires(T v) { v[0]; }
+struct ScalarOf<T> {
+    using type = std::remove_cvref_t<decltype(std::declval<T>()[0])>;
+};
+
+template <class T>
+inline T sqrtLanes(T v) {
+    if constexpr (std::is_arithmetic_v<T>) {
+        return std::sqrt(v);
+    } else {
+        using S = typename ScalarOf<T>::type;
+        for (int l = 0; l < int(sizeof(T) / sizeof(S)); ++l) v[l] = std::sqrt(v[l]);
+        return v;
+    }
+}
+
+// T is a scalar (one cell) or a GCC vector type (several cells on SIMD lanes); S its element.
 template <class T>
 struct Cell {
     using L = D3Q19;
+    using S = typename ScalarOf<T>::type;
     T f[L::q];    // shifted populations, in; post-collision, out
     T feq[L::q];  // shifted equilibrium at (ρ, u)
     T rho;
@@ -28,36 +54,40 @@ struct Cell {
 
     // Moments with the Guo half-force shift of the velocity (Guo et al. 2002).
     inline void moments(const T* force) {
-        T r = 0, jx = 0, jy = 0, jz = 0;
+        T r{}, jx{}, jy{}, jz{};
+        #pragma GCC unroll 19
         for (int i = 0; i < L::q; ++i) {
             r += f[i];
-            jx += T(L::cx[i]) * f[i];
-            jy += T(L::cy[i]) * f[i];
-            jz += T(L::cz[i]) * f[i];
+            jx += S(L::cx[i]) * f[i];
+            jy += S(L::cy[i]) * f[i];
+            jz += S(L::cz[i]) * f[i];
         }
-        rho = T(1) + r;
-        const T inv = T(1) / rho;
-        u[0] = (jx + T(0.5) * force[0]) * inv;
-        u[1] = (jy + T(0.5) * force[1]) * inv;
-        u[2] = (jz + T(0.5) * force[2]) * inv;
+        rho = S(1) + r;
+        const T inv = S(1) / rho;
+        u[0] = (jx + S(0.5) * force[0]) * inv;
+        u[1] = (jy + S(0.5) * force[1]) * inv;
+        u[2] = (jz + S(0.5) * force[2]) * inv;
     }
 
     // Shifted second-order equilibrium at (ρ, v): f_i^eq − w_i.
     static inline T equilibrium(int i, T rho, const T* v) {
-        const T cu = T(L::cx[i]) * v[0] + T(L::cy[i]) * v[1] + T(L::cz[i]) * v[2];
+        const T cu = S(L::cx[i]) * v[0] + S(L::cy[i]) * v[1] + S(L::cz[i]) * v[2];
         const T uu = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-        return T(L::w[i]) * ((rho - T(1)) + rho * (T(3) * cu + T(4.5) * cu * cu - T(1.5) * uu));
+        return S(L::w[i]) * ((rho - S(1)) + rho * (S(3) * cu + S(4.5) * cu * cu - S(1.5) * uu));
     }
 
     inline void equilibria() {
+        #pragma GCC unroll 19
         for (int i = 0; i < L::q; ++i) feq[i] = equilibrium(i, rho, u);
     }
 
     inline void stress() {
-        for (T& p : pi) p = 0;
+        #pragma GCC unroll 19
+        for (T& p : pi) p = T{};
+        #pragma GCC unroll 19
         for (int i = 0; i < L::q; ++i) {
             const T n = f[i] - feq[i];
-            const T cx = T(L::cx[i]), cy = T(L::cy[i]), cz = T(L::cz[i]);
+            const S cx = S(L::cx[i]), cy = S(L::cy[i]), cz = S(L::cz[i]);
             pi[0] += cx * cx * n;
             pi[1] += cy * cy * n;
             pi[2] += cz * cz * n;
@@ -68,22 +98,22 @@ struct Cell {
     }
 
     // Smagorinsky: τ_eff = ½[τ₀ + √(τ₀² + 18√2 C_s² |Π^neq| / ρ)] (Hou et al. 1996).
-    inline T smagorinskyOmega(T omega0, T cs) const {
-        const T norm = std::sqrt(pi[0] * pi[0] + pi[1] * pi[1] + pi[2] * pi[2] +
-                                 T(2) * (pi[3] * pi[3] + pi[4] * pi[4] + pi[5] * pi[5]));
-        const T tau0 = T(1) / omega0;
-        const T tau = T(0.5) * (tau0 + std::sqrt(tau0 * tau0 + T(18.0 * 1.4142135623730951) * cs * cs * norm / rho));
-        return T(1) / tau;
+    inline T smagorinskyOmega(S omega0, S cs) const {
+        const T norm = sqrtLanes(pi[0] * pi[0] + pi[1] * pi[1] + pi[2] * pi[2] +
+                                 S(2) * (pi[3] * pi[3] + pi[4] * pi[4] + pi[5] * pi[5]));
+        const S tau0 = S(1) / omega0;
+        const T tau = S(0.5) * (tau0 + sqrtLanes(tau0 * tau0 + S(18.0 * 1.4142135623730951) * cs * cs * norm / rho));
+        return S(1) / tau;
     }
 
     // Guo forcing term of direction i, split into its parts odd and even in c_i so TRT can
     // relax each with its own rate: S_i = w_i [3 c·F + 9 (c·u)(c·F) − 3 u·F].
     inline void forceTerms(int i, const T* F, T& odd, T& even) const {
-        const T cF = T(L::cx[i]) * F[0] + T(L::cy[i]) * F[1] + T(L::cz[i]) * F[2];
-        const T cu = T(L::cx[i]) * u[0] + T(L::cy[i]) * u[1] + T(L::cz[i]) * u[2];
+        const T cF = S(L::cx[i]) * F[0] + S(L::cy[i]) * F[1] + S(L::cz[i]) * F[2];
+        const T cu = S(L::cx[i]) * u[0] + S(L::cy[i]) * u[1] + S(L::cz[i]) * u[2];
         const T uF = u[0] * F[0] + u[1] * F[1] + u[2] * F[2];
-        odd = T(L::w[i]) * T(3) * cF;
-        even = T(L::w[i]) * (T(9) * cu * cF - T(3) * uF);
+        odd = S(L::w[i]) * S(3) * cF;
+        even = S(L::w[i]) * (S(9) * cu * cF - S(3) * uF);
     }
 };
 

@@ -13,7 +13,7 @@ cd "$work/quickstart" || exit 1
 fail() { echo "FAIL: $*"; exit 1; }
 
 ./Allrun > allrun.out 2>&1 || { cat allrun.out; fail "Allrun failed"; }
-for log in log.makeUspGeometry log.checkCase; do
+for log in log.makeUspGeometry log.checkCase log.compareProfiles; do
   [ -f "$log" ] || fail "$log missing"
   [ "$(tail -n 1 "$log")" = End ] || fail "$log does not end with End"
   for field in Application Version Command Date Host Ranks Case Libraries; do
@@ -26,7 +26,9 @@ for stl in vessel paddle die punch; do
 done
 grep -q "no errors" log.checkCase || fail "checkCase found errors"
 ./Allrun > again.out 2>&1 || fail "second Allrun failed"
-[ "$(grep -c '^Skipping' again.out)" = 2 ] || { cat again.out; fail "second Allrun did not skip both steps"; }
+[ "$(grep -c '^Skipping' again.out)" = 3 ] || { cat again.out; fail "second Allrun did not skip its three steps"; }
+grep -q "f2 = " log.compareProfiles || fail "compareProfiles reported no f2"
+[ -s profiles/profiles.png ] || fail "no profile plot"
 # runParallel takes the ranks from system/decompose.yaml and runs under mpirun -parallel.
 sed -i 's/^numberOfRanks: 1/numberOfRanks: 2/' system/decompose.yaml
 ( . "$TABLETSIM_DIR/etc/RunFunctions"; OMP_NUM_THREADS=1 runParallel -suffix parallel checkCase ) > parallel.out 2>&1 ||

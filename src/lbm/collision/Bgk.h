@@ -10,12 +10,14 @@ struct Bgk {
 
     template <class T>
     static inline void collide(Cell<T>& c, T omega, T /*magic*/, const T* F, bool forced) {
+        using S = typename Cell<T>::S;
+        #pragma GCC unroll 19
         for (int i = 0; i < D3Q19::q; ++i) {
             T post = c.f[i] - omega * (c.f[i] - c.feq[i]);
             if (forced) {
                 T odd, even;
                 c.forceTerms(i, F, odd, even);
-                post += (T(1) - T(0.5) * omega) * (odd + even);
+                post += (S(1) - S(0.5) * omega) * (odd + even);
             }
             c.f[i] = post;
         }

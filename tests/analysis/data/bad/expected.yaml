@@ -1,0 +1,13 @@
+# Bad profile files beside this one, each refused with the line and the reason (a part of the message).
+- {file: empty.csv, line: 1, message: "empty file"}
+- {file: onlyComments.csv, line: 2, message: "empty file"}
+- {file: noUnitColumns.csv, line: 1, message: "no profile columns"}
+- {file: missingValue.csv, line: 4, message: "2 values, the header (line 1) has 3 columns"}
+- {file: repeatedTime.csv, line: 4, message: "times must increase"}
+- {file: decreasingTime.csv, line: 4, message: "times must increase"}
+- {file: textValue.csv, line: 3, message: "column 'unit1': 'twenty' is not a number"}
+- {file: emptyCell.csv, line: 3, message: "column 'unit1': empty value"}
+- {file: headerOnly.csv, line: 1, message: "no data rows"}
+- {file: unknownUnit.csv, line: 1, message: "unknown time unit 'd'"}
+- {file: noHeader.csv, line: 1, message: "must be a header"}
+- {file: duplicateColumn.csv, line: 1, message: "appears twice"}
