@@ -1,3 +1,3 @@
 tabletsim_test(lbmTests
-  SOURCES FlowKernelTest.cpp
-  DEPENDS tabletsim::lbm)
+  SOURCES FlowKernelTest.cpp VesselMassTest.cpp
+  DEPENDS tabletsim::lbm tabletsim::geometry)
