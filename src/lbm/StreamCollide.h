@@ -8,16 +8,25 @@
 #include "FlowField.h"
 
 #include <cstdint>
+#include <array>
 #include <cstring>
+#include <type_traits>
+#include <vector>
 
 namespace tabletsim::lbm {
 
 // Solid volume fraction ε ∈ [0, 1] per cell and the solid's velocity (lattice units), for the
 // partially saturated cells method (Noble & Torczynski 1998).
 struct SolidField {
-    const float* fraction = nullptr;                     // ε per cell
+    const float* fraction = nullptr;                         // ε per cell
     const float* velocity[3] = {nullptr, nullptr, nullptr};  // per component and cell; null: at rest
+    // 1 for a cell inside a solid (it and its 18 neighbours wholly covered): see updateCell.
+    // Null: none (fine for resting walls; a moving solid needs it, markSolidInterior makes it).
+    const float* interior = nullptr;
 };
+
+// The `interior` mask of a solid-fraction field on a periodic box (x fastest).
+std::vector<float> markSolidInterior(const std::vector<float>& fraction, std::array<int, 3> n);
 
 namespace detail {
 
@@ -74,7 +83,7 @@ inline V solidWeight(V epsilon, T omega) {
 
 // One cell (V = T) or one set of lanes (V = Lanes<T>::type) through the whole update.
 template <class V, class T, class Op, bool Les, bool Psm, bool Forced>
-inline void updateCell(Cell<V>& c, const T* F, T omega0, T magic, T cs, V epsilon, const V* us) {
+inline void updateCell(Cell<V>& c, const T* F, T omega0, T magic, T cs, V epsilon, const V* us, V interior = V{}) {
     V B{};
     if constexpr (Psm) B = solidWeight(epsilon, omega0);
     // The force acts on the fluid share (1 − B) of a cell only, its half-step velocity
@@ -93,11 +102,17 @@ inline void updateCell(Cell<V>& c, const T* F, T omega0, T magic, T cs, V epsilo
         // bounce-back that moves the fluid in the cell with the solid.
         const V zero{};
         const V vs[3] = {us ? us[0] : zero, us ? us[1] : zero, us ? us[2] : zero};
+        // Inside a solid nothing relaxes the bounced non-equilibrium part, and a moving solid
+        // (the paddle) feeds it every step until it blows up (measured: rotating cylinder, NaN
+        // after ~2000 steps). There it is relaxed at the fluid's rate. Cells next to the fluid
+        // keep Noble & Torczynski's form: damping them too moved the wall (PSM Poiseuille
+        // error 0.38 % → 1.5 % at H = 32).
+        const V keep = T(1) - omega0 * interior;
         V solid[D3Q19::q];
 #pragma GCC unroll 19
         for (int i = 0; i < D3Q19::q; ++i) {
             const int o = D3Q19::opposite(i);
-            solid[i] = (c.f[o] - c.feq[o]) + Cell<V>::equilibrium(i, c.rho, vs);
+            solid[i] = keep * (c.f[o] - c.feq[o]) + Cell<V>::equilibrium(i, c.rho, vs);
         }
         Op::collide(c, omega, V{} + magic, Fc, Forced);
 #pragma GCC unroll 19
@@ -115,6 +130,7 @@ struct Row {
     T* dst[D3Q19::q];
     const float* eps;
     const float* vel[3];
+    const float* interior;
 };
 
 template <class T, class Op, bool Les, bool Psm, bool Forced>
@@ -126,12 +142,13 @@ inline void interior(const Row<T> r, int first, int last, const T* F, T omega0, 
         Cell<V> c;
 #pragma GCC unroll 19
         for (int i = 0; i < q; ++i) c.f[i] = load<V>(r.src[i] + x);
-        V eps{}, us[3];
+        V eps{}, us[3], inside{};
         if constexpr (Psm) {
             eps = fromFloats<V, T>(r.eps + x);
             for (int a = 0; a < 3; ++a) us[a] = r.vel[a] ? fromFloats<V, T>(r.vel[a] + x) : V{};
+            if (r.interior) inside = fromFloats<V, T>(r.interior + x);
         }
-        updateCell<V, T, Op, Les, Psm, Forced>(c, F, omega0, magic, cs, eps, Psm && r.vel[0] ? us : nullptr);
+        updateCell<V, T, Op, Les, Psm, Forced>(c, F, omega0, magic, cs, eps, Psm && r.vel[0] ? us : nullptr, inside);
 #pragma GCC unroll 19
         for (int i = 0; i < q; ++i) storeTo(r.dst[i] + x, c.f[i]);
     }
@@ -142,7 +159,8 @@ inline void interior(const Row<T> r, int first, int last, const T* F, T omega0, 
         if (Psm && r.vel[0])
             for (int a = 0; a < 3; ++a) us[a] = T(r.vel[a][x]);
         updateCell<T, T, Op, Les, Psm, Forced>(c, F, omega0, magic, cs, Psm ? T(r.eps[x]) : T(0),
-                                               Psm && r.vel[0] ? us : nullptr);
+                                               Psm && r.vel[0] ? us : nullptr,
+                                               Psm && r.interior ? T(r.interior[x]) : T(0));
         for (int i = 0; i < q; ++i) r.dst[i][x] = c.f[i];
     }
 }
@@ -181,6 +199,7 @@ void streamCollide(FlowField<T>& field, const KernelParameters& p, const SolidFi
             }
             r.eps = Psm ? solid.fraction + row : nullptr;
             for (int a = 0; a < 3; ++a) r.vel[a] = Psm && solid.velocity[a] ? solid.velocity[a] + row : nullptr;
+            r.interior = Psm && solid.interior ? solid.interior + row : nullptr;
             const int last = n[0] - 1;
             if (last > 1) detail::interior<T, Op, Les, Psm, Forced>(r, 1, last, F, omega0, magic, cs);
             // The two end cells (one when the row is a single cell) wrap around in x.
@@ -191,7 +210,8 @@ void streamCollide(FlowField<T>& field, const KernelParameters& p, const SolidFi
                 if (Psm && r.vel[0])
                     for (int a = 0; a < 3; ++a) us[a] = T(r.vel[a][x]);
                 detail::updateCell<T, T, Op, Les, Psm, Forced>(c, F, omega0, magic, cs, Psm ? T(r.eps[x]) : T(0),
-                                                               Psm && r.vel[0] ? us : nullptr);
+                                                               Psm && r.vel[0] ? us : nullptr,
+                                                               Psm && r.interior ? T(r.interior[x]) : T(0));
                 for (int i = 0; i < L::q; ++i) r.dst[i][odd ? field.wrap(x + L::cx[i], 0) - L::cx[i] : x] = c.f[i];
             };
             edge(0);

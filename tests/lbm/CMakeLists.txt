@@ -1,3 +1,3 @@
 tabletsim_test(lbmTests
-  SOURCES FlowKernelTest.cpp VesselMassTest.cpp
+  SOURCES FlowKernelTest.cpp VesselMassTest.cpp RotatingCylinderTest.cpp
   DEPENDS tabletsim::lbm tabletsim::geometry)
