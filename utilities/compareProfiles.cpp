@@ -38,7 +38,7 @@ std::string times(const std::vector<double>& t) {
     std::string s;
     for (double v : t) {
         if (!s.empty()) s += ' ';
-        s += roundTrip(v);
+        s += exactText(v);
     }
     return s + " min";
 }
@@ -46,7 +46,7 @@ std::string times(const std::vector<double>& t) {
 std::size_t timeIndex(const Profile& p, double t) {
     for (std::size_t i = 0; i < p.times(); ++i)
         if (std::abs(p.time_min[i] - t) < 1e-9) return i;
-    throw InputError(p.source + ": no sample at " + roundTrip(t) + " min (has " + times(p.time_min) + ")");
+    throw InputError(p.source + ": no sample at " + exactText(t) + " min (has " + times(p.time_min) + ")");
 }
 
 void describe(ReportNode& n, const Profile& p) {
@@ -58,8 +58,8 @@ void describe(ReportNode& n, const Profile& p) {
     for (const auto& [k, v] : p.metadata) if (k != "name") n.add(k, v);
     auto& rows = n.section("mean", true);
     for (std::size_t i = 0; i < p.times(); ++i) {
-        auto& r = rows.section("t = " + roundTrip(p.time_min[i]) + " min");
-        r.add("time_min", p.time_min[i], 6).shown = roundTrip(p.time_min[i]);
+        auto& r = rows.section("t = " + exactText(p.time_min[i]) + " min");
+        r.add("time_min", p.time_min[i], 6).shown = exactText(p.time_min[i]);
         r.add("mean_pct", p.mean(i), 1);
         if (p.units() > 1) {
             r.add("sd_pct", p.sd(i), 2);
@@ -128,7 +128,7 @@ int main(int argc, char** argv) {
         }
         const int resamples = app.has("bootstrap") ? int(*app.number("bootstrap")) : 0;
         const double level = app.number("level").value_or(0.90);
-        if (!(level > 0.0 && level < 1.0)) throw InputError("-level: between 0 and 1, got " + roundTrip(level));
+        if (!(level > 0.0 && level < 1.0)) throw InputError("-level: between 0 and 1, got " + exactText(level));
         if (app.has("q") != app.has("time")) throw InputError("-q and -time go together (USP <711> Q at time T)");
 
         ReportNode root;
@@ -210,7 +210,7 @@ int main(int argc, char** argv) {
             const auto mean = p.meanProfile();
             n.add("mdt_min", meanDissolutionTime(p.time_min, mean), 2);
             n.add("de_pct", dissolutionEfficiency(p.time_min, mean, app.number("de-time").value_or(0.0)), 2);
-            n.add("deUpTo_min", roundTrip(app.number("de-time").value_or(p.time_min.back())));
+            n.add("deUpTo_min", exactText(app.number("de-time").value_or(p.time_min.back())));
             if (!models.empty()) {
                 auto& fits = n.section("fits", true);
                 for (const auto* m : models) {
@@ -233,8 +233,8 @@ int main(int argc, char** argv) {
                 const double T = *app.number("time");
                 const auto r = immediateRelease(p.unitValues(timeIndex(p, T)), *app.number("q"));
                 auto& u = n.section("usp711ImmediateRelease");
-                u.add("Q_pct", roundTrip(*app.number("q")));
-                u.add("time_min", roundTrip(T));
+                u.add("Q_pct", exactText(*app.number("q")));
+                u.add("time_min", exactText(T));
                 for (const auto& s : r.stages) u.add(s.stage, s.passed ? "pass" : s.tested ? "fail: " + s.reason : "not tested: " + s.reason);
                 u.add("verdict", r.verdict);
             }

@@ -60,8 +60,8 @@ void plotProfiles(const std::vector<PlotCurve>& curves, const std::string& title
         s << "$profile" << c << " << EOD\n";
         for (std::size_t i = 0; i < p.times(); ++i) {
             const auto u = p.unitValues(i);
-            s << roundTrip(p.time_min[i]) << ' ' << roundTrip(p.mean(i)) << ' ' << roundTrip(*std::min_element(u.begin(), u.end()))
-              << ' ' << roundTrip(*std::max_element(u.begin(), u.end())) << '\n';
+            s << exactText(p.time_min[i]) << ' ' << exactText(p.mean(i)) << ' ' << exactText(*std::min_element(u.begin(), u.end()))
+              << ' ' << exactText(*std::max_element(u.begin(), u.end())) << '\n';
         }
         s << "EOD\n";
     }
@@ -79,8 +79,8 @@ void plotUnits(const Profile& p, const fs::path& png) {
     s << header(png, p.name + ": " + std::to_string(p.units()) + " units and mean");
     s << "$units << EOD\n";
     for (std::size_t i = 0; i < p.times(); ++i) {
-        s << roundTrip(p.time_min[i]) << ' ' << roundTrip(p.mean(i));
-        for (double v : p.unitValues(i)) s << ' ' << roundTrip(v);
+        s << exactText(p.time_min[i]) << ' ' << exactText(p.mean(i));
+        for (double v : p.unitValues(i)) s << ' ' << exactText(v);
         s << '\n';
     }
     s << "EOD\nplot for [u=3:" << p.units() + 2 << "] $units using 1:u with lines lw 1 lc rgb '#a0a0c0' notitle, \\\n"
@@ -93,7 +93,7 @@ void plotFits(const Profile& p, const std::vector<FitResult>& fits, const fs::pa
     std::ostringstream s;
     s << header(png, p.name + ": model fits to the mean");
     s << "$data << EOD\n";
-    for (std::size_t i = 0; i < p.times(); ++i) s << roundTrip(p.time_min[i]) << ' ' << roundTrip(p.mean(i)) << '\n';
+    for (std::size_t i = 0; i < p.times(); ++i) s << exactText(p.time_min[i]) << ' ' << exactText(p.mean(i)) << '\n';
     s << "EOD\n";
     // Each fitted curve sampled finely: gnuplot draws what we computed, no formula is retyped.
     const double tEnd = p.time_min.back();
@@ -104,7 +104,7 @@ void plotFits(const Profile& p, const std::vector<FitResult>& fits, const fs::pa
             const double t = tEnd * k / 400.0;
             double F = m.released(t, fits[f].values);
             if (t > 0.0 && F > m.fitsUpTo_pct() + 5.0) break; // Korsmeyer-Peppas: only where it holds
-            s << roundTrip(t) << ' ' << roundTrip(F) << '\n';
+            s << exactText(t) << ' ' << exactText(F) << '\n';
         }
         s << "EOD\n";
     }

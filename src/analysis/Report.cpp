@@ -11,16 +11,8 @@
 
 namespace tabletsim::analysis {
 
-std::string roundTrip(double v) {
-    if (std::isnan(v)) return "nan";
-    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-    char buf[64];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
-}
-
 std::string fixed(double v, int digits) {
-    if (!std::isfinite(v)) return roundTrip(v);
+    if (!std::isfinite(v)) return exactText(v);
     std::ostringstream s;
     s.setf(std::ios::fixed);
     s.precision(digits);
@@ -33,7 +25,7 @@ ReportNode& ReportNode::add(std::string k, std::string v, std::string s) {
     return children.back();
 }
 
-ReportNode& ReportNode::add(std::string k, double v, int digits) { return add(std::move(k), roundTrip(v), fixed(v, digits)); }
+ReportNode& ReportNode::add(std::string k, double v, int digits) { return add(std::move(k), exactText(v), fixed(v, digits)); }
 
 ReportNode& ReportNode::section(std::string k, bool seq) {
     children.push_back({std::move(k), "", "", {}, seq});

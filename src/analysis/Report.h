@@ -1,6 +1,8 @@
 #pragma once
 // The analysis report as one tree, rendered as plain text for the terminal and as YAML or CSV for
 // scripts, so the three always say the same.
+#include "core/NumberText.h"
+
 #include <string>
 #include <vector>
 
@@ -18,7 +20,6 @@ struct ReportNode {
     ReportNode& section(std::string key, bool sequence = false);
 };
 
-std::string roundTrip(double v);            // shortest text that reads back to v
 std::string fixed(double v, int digits);
 
 enum class ReportFormat { text, yaml, csv };

@@ -1,5 +1,6 @@
 #include "io/CsvWriter.h"
 
+#include "core/NumberText.h"
 #include "io/Text.h"
 
 #include "core/Error.h"
@@ -86,7 +87,7 @@ void CsvWriter::row(std::span<const double> values) {
     std::string line;
     for (std::size_t i = 0; i < values.size(); ++i) {
         if (i) line += ',';
-        line += toText(values[i]);
+        line += exactText(values[i]);
     }
     line += '\n';
     // One write per row, flushed, so a kill leaves at most one partial row (cut on append).

@@ -1,6 +1,7 @@
 #include "io/PvdCollection.h"
 
 #include "io/AtomicFile.h"
+#include "core/NumberText.h"
 #include "io/Text.h"
 
 #include "core/Error.h"
@@ -90,7 +91,7 @@ void PvdCollection::write() const {
         << "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
         << "  <Collection>\n";
     for (const auto& e : entries_)
-        xml << "    <DataSet timestep=\"" << toText(e.time) << "\" group=\"" << xmlEscape(e.group) << "\" part=\""
+        xml << "    <DataSet timestep=\"" << exactText(e.time) << "\" group=\"" << xmlEscape(e.group) << "\" part=\""
             << e.part << "\" file=\"" << xmlEscape(e.file) << "\"/>\n";
     xml << "  </Collection>\n</VTKFile>\n";
     writeTextAtomically(path_, xml.str());

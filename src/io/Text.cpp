@@ -5,14 +5,6 @@
 
 namespace tabletsim::io {
 
-std::string toText(double value) {
-    if (std::isnan(value)) return "nan";
-    if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-    return std::string(buffer, result.ptr);
-}
-
 std::string xmlEscape(std::string_view text) {
     std::string out;
     out.reserve(text.size());

@@ -1,6 +1,7 @@
 #include "io/VtkWriters.h"
 
 #include "io/AtomicFile.h"
+#include "core/NumberText.h"
 #include "io/Text.h"
 
 #include "core/Error.h"
@@ -45,7 +46,7 @@ void checkBox(const std::filesystem::path& file, const ImageGrid& whole, const C
                              ") along axis " + std::to_string(a) + " are not a non-empty part of [0, " +
                              std::to_string(whole.cells[a]) + ")");
     }
-    if (!(whole.spacing > 0.0)) refuse(file, "spacing " + toText(whole.spacing) + " must be positive");
+    if (!(whole.spacing > 0.0)) refuse(file, "spacing " + exactText(whole.spacing) + " must be positive");
 }
 
 void checkNames(const std::filesystem::path& file, const auto& arrays) {
@@ -216,9 +217,9 @@ void writeImageDataSummary(const std::filesystem::path& pvti, const ImageGrid& w
         << "<VTKFile type=\"PImageData\" version=\"1.0\" byte_order=\"LittleEndian\" "
            "header_type=\"UInt64\">\n"
         << "  <PImageData WholeExtent=\"" << extentText(CellBox{{0, 0, 0}, whole.cells})
-        << "\" GhostLevel=\"0\" Origin=\"" << toText(whole.origin[0]) << ' ' << toText(whole.origin[1]) << ' '
-        << toText(whole.origin[2]) << "\" Spacing=\"" << toText(whole.spacing) << ' ' << toText(whole.spacing) << ' '
-        << toText(whole.spacing) << "\" Direction=\"1 0 0 0 1 0 0 0 1\">\n"
+        << "\" GhostLevel=\"0\" Origin=\"" << exactText(whole.origin[0]) << ' ' << exactText(whole.origin[1]) << ' '
+        << exactText(whole.origin[2]) << "\" Spacing=\"" << exactText(whole.spacing) << ' ' << exactText(whole.spacing) << ' '
+        << exactText(whole.spacing) << "\" Direction=\"1 0 0 0 1 0 0 0 1\">\n"
         << "    <PCellData>\n";
     for (const auto& f : fields) {
         const bool fp32 = std::holds_alternative<const float*>(f.data);
