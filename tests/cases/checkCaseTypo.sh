@@ -1,15 +1,7 @@
 #!/bin/bash
 # checkCase on a case with a misspelt key: exits non-zero, names file, line and the valid
 # keys, leaves the case unchanged, and answers in under 1 s (measured here, printed).
-set -u
-src=$1
-. "$src/etc/bashrc"
-export PATH="$2:$PATH"  # the build under test, wherever it is
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cp -r "$src/tutorials/quickstart" "$work/case"
-cd "$work/case" || exit 1
-fail() { echo "FAIL: $*"; exit 1; }
+. "$(dirname "$0")/copyTutorial.sh" "$1" "$2" quickstart case
 
 checkCase > good.out 2>&1 || { cat good.out; fail "checkCase on the tutorial failed"; }
 sed -i 's/^rpm: 50/rmp: 50/' system/fluid.yaml

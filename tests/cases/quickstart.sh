@@ -2,15 +2,7 @@
 # The quickstart tutorial copied out of the tree (as users copy tutorials) runs the same:
 # its Allrun finds RunFunctions through etc/bashrc, every log has the banner and ends in End,
 # a second Allrun skips the steps already done.
-set -u
-src=$1
-. "$src/etc/bashrc"
-export PATH="$2:$PATH"  # the build under test, wherever it is
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cp -r "$src/tutorials/quickstart" "$work/"
-cd "$work/quickstart" || exit 1
-fail() { echo "FAIL: $*"; exit 1; }
+. "$(dirname "$0")/copyTutorial.sh" "$1" "$2" quickstart
 
 ./Allrun > allrun.out 2>&1 || { cat allrun.out; fail "Allrun failed"; }
 for log in log.makeUspGeometry log.checkCase log.compareProfiles; do
