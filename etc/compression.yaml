@@ -1,21 +1,29 @@
 # Defaults for system/compression.yaml: die fill, punch motion, unloading and ejection.
 format: 1
 die:
-  source: geometry            # geometry (system/geometry.yaml die:) | stl
+  source: geometry            # geometry (system/geometry.yaml die:) | cylinder | stl
+                              # (constant/geometry/die.stl and punch.stl, ASCII, die bottom at z = 0)
+  diameter: 0.010             # m, cylinder only
+  depth: 0.020                # m, cylinder only
 fill:
   particleCount: 300          # or mass: kg (give one of the two)
-  packingSeed: 12345
+  packingSeed: 1              # 1 ... 2000000; each seed gives another random packing
+  insertionVelocity: 0.5      # m/s downwards, so the pour takes less DEM time
+  maxTime: 0.3                # s of DEM time at most for pouring and settling
+  settledVelocity: 0.01       # m/s: settled when the rms particle speed is below
 punch:
-  velocity: 0.05              # m/s into the die
+  velocity: 0.25              # m/s into the die
   stop:
-    type: force               # force | displacement | solidFraction
-    value: 1000.0             # N, m or -
+    type: solidFraction       # force (N) | displacement (m from first contact) | solidFraction (-)
+    value: 0.8                # the seed's soft EEPA reaches a few N at most (docs/compaction.md)
 holdTime: 1.0e-3              # s at the stop before unloading
 unloading:
-  velocity: 0.05              # m/s
+  velocity: 0.25              # m/s
 ejection:
-  velocity: 0.05              # m/s of the lower punch
+  velocity: 0.5               # m/s of the lower punch
 dieWall:
-  lubricated: false
+  lubricated: false           # true: a frictionless wall
   friction: 0.3               # particle–wall friction when not lubricated
-timeStep: auto                # s, or auto: from the contact time of the stiffest branch
+timeStep: auto                # s, or auto: contact time of the stiffest branch / stepsPerContact
+stepsPerContact: 20           # auto only; a given timeStep must allow at least 10
+sampleInterval: 1.0e-4        # s of DEM time between rows of punch.csv

@@ -18,14 +18,22 @@ particleTypes:
       type: fixed             # fixed | table | percentiles
       radius: 5.0e-4          # m (or diameter:)
 contactModel:
-  type: edinburgh             # edinburgh | hertz | hooke/hysteresis
-  loadingStiffness: 1.0e5     # N/m^overlapExponent, k1 (seed Table 3.1)
-  unloadingStiffness: 4.0e6   # k2
-  adhesionStiffness: 5.0e4    # k_adh
-  overlapExponent: 1.5
-  adhesionExponent: 10.0
+  type: edinburgh             # edinburgh (EEPA) | hertz | hooke/hysteresis
+  # edinburgh: absolute stiffnesses as in the seed (Tables 3.1, 4.1), handed to LIGGGHTS'
+  # edinburgh/stiffness with fixKc (docs/compaction.md gives the mapping)
+  loadingStiffness: 1.0e5     # k1, N/m^overlapExponent
+  unloadingStiffness: 4.0e6   # k2 (the stiffest branch: it sets the time step)
+  adhesionStiffness: 5.0e4    # k_adh, N/m^adhesionExponent
+  overlapExponent: 1.5        # n for k1 and k2
+  adhesionExponent: 10.0      # n for k_adh
   pullOffForce: 0.0           # N, f0
+  # hooke/hysteresis (Walton-Braun) only: ratios to the loading stiffness
+  unloadingStiffnessRatio: 5.0   # k2max/k1
+  adhesionStiffnessRatio: 0.0    # kc/k1
+  plasticityDepth: 0.1           # phiF, fraction of the particle diameter
+  characteristicVelocity: 0.5    # m/s, for the loading stiffness of hooke
 cohesion:
   type: none                  # none | sjkr | sjkr2
   energyDensity: 0.0          # J/m³, sjkr only
-liggghts: []                  # expert pass-through: raw LIGGGHTS commands, appended as given
+liggghts: []                  # expert pass-through: raw LIGGGHTS commands, one per entry, run after
+                              # the set-up and before the pour (e.g. "neigh_modify every 1")

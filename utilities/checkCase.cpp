@@ -6,6 +6,7 @@
 #include "core/Decomposition.h"
 #include "core/Error.h"
 #include "core/Log.h"
+#include "dem/Compaction.h"
 #include "dem/DemSettings.h"
 #include "dissolution/DissolutionSettings.h"
 #include "geometry/UspGeometry.h"
@@ -184,6 +185,19 @@ int main(int argc, char** argv) {
               << "  memory: " << perCell << " bytes per cell" << (concentration ? " (flow + concentration)" : "")
               << " -> " << bytes(perCell * cells) << '\n';
         }
+        // --- DEM (compactTablet): derived numbers; the step and fill checks compactTablet makes. ---
+        if (contents.dem && contents.compression) {
+            try {
+                const dem::CompactionPlan p = dem::planCompaction(c, *contents.dem, *contents.compression, c.dictionary("compression"));
+                o << "\nCompaction (DEM)\n" << std::setprecision(4) << "  die " << 2e3 * p.dieRadius << " mm x " << p.dieDepth * 1e3
+                  << " mm, " << p.particleCount << " particles, " << p.mass * 1e6 << " mg\n  stiffest contact: " << p.contact.branch
+                  << ", " << p.contact.seconds << " s; DEM step " << p.timeStep << " s\n";
+            } catch (const InputError& e) {
+                o << "\nCompaction (DEM): ERROR\n" << e.what() << "\n\n";
+                ++errors;
+            }
+        }
+        // --- end of the DEM block ---
         if (errors > 0)
             throw InputError(std::to_string(errors) + " error" + (errors > 1 ? "s" : "") +
                              " in the case (see above); nothing was changed");

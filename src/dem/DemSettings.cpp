@@ -17,7 +17,7 @@ const std::vector<std::string>& contactModels() {
 
 namespace {
 
-const Range particleRadius = Range::between(1e-6, 0.01);  // m
+const Range particleRadius = Range::between(1e-6, 0.01); // m
 
 Material readMaterial(const Dict& d) {
     Material m;
@@ -33,7 +33,8 @@ Material readMaterial(const Dict& d) {
 // "radius" or "diameter" says which the numbers are; both is an error.
 double radiusOrDiameter(const Dict& d, const std::string& radiusKey, const std::string& diameterKey) {
     const bool r = d.userHas(radiusKey) || (!d.userHas(diameterKey) && d.has(radiusKey));
-    if (d.userHas(radiusKey) && d.userHas(diameterKey)) d.fail(diameterKey, "give " + radiusKey + " or " + diameterKey + ", not both");
+    if (d.userHas(radiusKey) && d.userHas(diameterKey))
+        d.fail(diameterKey, "give " + radiusKey + " or " + diameterKey + ", not both");
     return r ? d.number(radiusKey, particleRadius) : 0.5 * d.number(diameterKey, Range::between(2e-6, 0.02));
 }
 
@@ -52,7 +53,8 @@ SizeDistribution readSize(const Dict& d) {
         }
         s.massFractions = d.numbers("massFractions", Range::fraction(), s.radii.size(), s.radii.size());
         const double sum = std::accumulate(s.massFractions.begin(), s.massFractions.end(), 0.0);
-        if (std::abs(sum - 1.0) > 1e-6) d.fail("massFractions", "must sum to 1 (they sum to " + std::to_string(sum) + ")");
+        if (std::abs(sum - 1.0) > 1e-6)
+            d.fail("massFractions", "must sum to 1 (they sum to " + std::to_string(sum) + ")");
     } else {
         s.d10 = d.number("d10", Range::between(2e-6, 0.02));
         s.d50 = d.number("d50", Range::between(2e-6, 0.02));
@@ -84,50 +86,91 @@ DemSettings readDemSettings(const Dict& d) {
         s.types.push_back(p);
     }
     if (std::abs(total - 1.0) > 1e-6)
-        d.fail("particleTypes", "the massFraction of the particle types must sum to 1 (they sum to " +
-                                    std::to_string(total) + ")");
+        d.fail("particleTypes",
+               "the massFraction of the particle types must sum to 1 (they sum to " + std::to_string(total) + ")");
     const Dict c = d.sub("contactModel");
     s.contact.type = c.word("type", contactModels());
+    auto& p = s.contact.parameters;
     if (s.contact.type == "edinburgh") {
-        for (const char* k : {"loadingStiffness", "unloadingStiffness", "adhesionStiffness"})
-            s.contact.parameters[k] = c.number(k, Range::atLeast(0));
-        s.contact.parameters["overlapExponent"] = c.number("overlapExponent", Range::between(1.0, 3.0));
-        s.contact.parameters["adhesionExponent"] = c.number("adhesionExponent", Range::between(1.0, 20.0));
-        s.contact.parameters["pullOffForce"] = c.number("pullOffForce", Range::atLeast(0));
-        if (s.contact.parameters["unloadingStiffness"] < s.contact.parameters["loadingStiffness"])
-            c.fail("unloadingStiffness", "must be at least loadingStiffness (EEPA unloads along the stiffer branch)");
+        // Absolute stiffnesses as in the seed's Tables 3.1 and 4.1 (N/m^overlapExponent).
+        p["loadingStiffness"] = c.number("loadingStiffness", Range::positive());
+        p["unloadingStiffness"] = c.number("unloadingStiffness", Range::positive());
+        p["adhesionStiffness"] = c.number("adhesionStiffness", Range::atLeast(0));
+        p["overlapExponent"] = c.number("overlapExponent", Range::between(1.0, 2.0));
+        p["adhesionExponent"] = c.number("adhesionExponent", Range::between(1.0, 20.0));
+        p["pullOffForce"] = c.number("pullOffForce", Range::atLeast(0));
+        if (p["unloadingStiffness"] <= p["loadingStiffness"])
+            c.fail("unloadingStiffness", "must exceed loadingStiffness (EEPA unloads along the stiffer branch)");
+    } else if (s.contact.type == "hooke/hysteresis") {
+        // LIGGGHTS' hooke/hysteresis (Walton–Braun): ratios to the loading stiffness.
+        p["unloadingStiffnessRatio"] = c.number("unloadingStiffnessRatio", Range::above(1.0));
+        p["adhesionStiffnessRatio"] = c.number("adhesionStiffnessRatio", Range::atLeast(0));
+        p["plasticityDepth"] = c.number("plasticityDepth", Range{0.0, 1.0, true, true});
+        p["characteristicVelocity"] = c.number("characteristicVelocity", Range::positive());
     }
     const Dict coh = d.sub("cohesion");
     s.contact.cohesion = coh.word("type", {"none", "sjkr", "sjkr2"});
     if (s.contact.cohesion != "none") s.contact.cohesionEnergyDensity = coh.number("energyDensity", Range::atLeast(0));
     // Raw commands are checked by LIGGGHTS itself; only their form is checked here.
     s.liggghtsCommands = d.texts("liggghts");
+    for (const auto& command : s.liggghtsCommands)
+        if (command.find('\n') != std::string::npos || command.find("include") == 0)
+            d.fail("liggghts", "one LIGGGHTS command per entry, no 'include' (it does nothing through the library)");
     return s;
 }
 
 CompressionSettings readCompressionSettings(const Dict& d) {
     CompressionSettings s;
-    s.dieSource = d.sub("die").word("source", {"geometry", "stl"});
+    const Dict die = d.sub("die");
+    s.dieSource = die.word("source", {"geometry", "cylinder", "stl"});
+    if (s.dieSource == "cylinder") {
+        s.dieDiameter = die.number("diameter", Range::between(1e-3, 0.1));
+        s.dieDepth = die.number("depth", Range::between(1e-3, 0.2));
+    }
     const Dict fill = d.sub("fill");
-    if (fill.userHas("particleCount") && fill.userHas("mass")) fill.fail("mass", "give particleCount or mass, not both");
+    if (fill.userHas("particleCount") && fill.userHas("mass"))
+        fill.fail("mass", "give particleCount or mass, not both");
     if (fill.userHas("mass"))
         s.fillMass = fill.number("mass", Range::positive());
     else
-        s.particleCount = fill.integer("particleCount", Range::between(1, 1e8));
-    s.packingSeed = fill.integer("packingSeed", Range::between(1, 2147483647));
+        s.particleCount = fill.integer("particleCount", Range::between(1, 1e7));
+    // Mapped to a prime above 10000 for LIGGGHTS (its insertion seeds must be such primes).
+    s.packingSeed = fill.integer("packingSeed", Range::between(1, 2000000));
+    s.insertionVelocity = fill.number("insertionVelocity", Range::atLeast(0));
+    s.pourMaxTime = fill.number("maxTime", Range::positive());
+    s.settledVelocity = fill.number("settledVelocity", Range::positive());
     const Dict punch = d.sub("punch");
-    s.punchVelocity = punch.number("velocity", Range::positive());
+    s.punchVelocity = punch.number("velocity", Range::between(1e-4, 10));
     const Dict stop = punch.sub("stop");
     s.stopType = stop.word("type", {"force", "displacement", "solidFraction"});
     s.stopValue = stop.number("value", s.stopType == "solidFraction" ? Range{0.0, 1.0, true, true} : Range::positive());
     s.holdTime = d.number("holdTime", Range::atLeast(0));
-    s.unloadingVelocity = d.sub("unloading").number("velocity", Range::positive());
-    s.ejectionVelocity = d.sub("ejection").number("velocity", Range::positive());
+    s.unloadingVelocity = d.sub("unloading").number("velocity", Range::between(1e-4, 10));
+    s.ejectionVelocity = d.sub("ejection").number("velocity", Range::between(1e-4, 10));
     const Dict wall = d.sub("dieWall");
     s.lubricated = wall.flag("lubricated");
-    s.wallFriction = wall.number("friction", Range::atLeast(0));
+    // A lubricated wall is frictionless; the friction key is then not needed.
+    s.wallFriction = s.lubricated ? 0.0 : wall.number("friction", Range::atLeast(0));
+    if (s.lubricated) wall.accept("friction");
     if (d.has("timeStep") && d.text("timeStep") != "auto") s.timeStep = d.number("timeStep", Range::positive());
+    s.stepsPerContact = d.number("stepsPerContact", Range::atLeast(minStepsPerContact));
+    s.sampleInterval = d.number("sampleInterval", Range::positive());
     return s;
+}
+
+std::vector<std::pair<double, double>> sizeClasses(const SizeDistribution& size) {
+    std::vector<std::pair<double, double>> classes;
+    if (size.type != "percentiles") {
+        for (std::size_t i = 0; i < size.radii.size(); ++i) classes.emplace_back(size.radii[i], size.massFractions[i]);
+        return classes;
+    }
+    // Five equal-mass classes at the 10/30/50/70/90 % points of a log-normal through the
+    // percentiles, each side of d50 with its own spread (z(0.9) = 1.2816, z(0.7) = 0.5244).
+    const double sLow = std::log(size.d50 / size.d10) / 1.2816, sHigh = std::log(size.d90 / size.d50) / 1.2816;
+    for (double d :
+         {size.d10, size.d50 * std::exp(-0.5244 * sLow), size.d50, size.d50 * std::exp(0.5244 * sHigh), size.d90})
+        classes.emplace_back(0.5 * d, 0.2);
+    return classes;
 }
 
 } // namespace tabletsim::dem

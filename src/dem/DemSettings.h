@@ -1,6 +1,6 @@
 #pragma once
 // system/dem.yaml (materials, particle types, contact model) and system/compression.yaml
-// (die fill, punch motion), as compactTablet hands them to LIGGGHTS.
+// (die, fill, punch motion, unloading, ejection), as compactTablet hands them to LIGGGHTS.
 #include "core/Dict.h"
 
 #include <map>
@@ -11,15 +11,16 @@ namespace tabletsim::dem {
 
 struct Material {
     double youngsModulus = 0, poissonRatio = 0, restitution = 0, friction = 0, rollingFriction = 0;
-    double density = 0;  // kg/m³
+    double density = 0; // kg/m³
 };
 
-// A size distribution as radius classes (m) with the mass fraction of each.
+// A size distribution as radius classes (m) with the mass fraction of each. Percentiles
+// (d10, d50, d90 diameters) become five log-normal classes (see sizeClasses()).
 struct SizeDistribution {
-    std::string type;                 // fixed | table | percentiles
-    std::vector<double> radii;        // m
-    std::vector<double> massFractions;  // table: per radius; fixed: {1}
-    double d10 = 0, d50 = 0, d90 = 0; // m (diameters), percentiles only
+    std::string type;                  // fixed | table | percentiles
+    std::vector<double> radii;         // m
+    std::vector<double> massFractions; // table: per radius; fixed: {1}
+    double d10 = 0, d50 = 0, d90 = 0;  // m (diameters), percentiles only
 };
 
 struct ParticleType {
@@ -28,18 +29,25 @@ struct ParticleType {
     SizeDistribution size;
 };
 
+// The radius classes a distribution inserts (m) with their mass fractions (sum 1).
+std::vector<std::pair<double, double>> sizeClasses(const SizeDistribution& size);
+
 struct ContactModel {
-    std::string type;  // edinburgh | hertz | hooke/hysteresis
+    std::string type; // edinburgh | hertz | hooke/hysteresis
+    // edinburgh: loadingStiffness, unloadingStiffness, adhesionStiffness, overlapExponent,
+    // adhesionExponent, pullOffForce; hooke/hysteresis: unloadingStiffnessRatio,
+    // adhesionStiffnessRatio, plasticityDepth, characteristicVelocity.
     std::map<std::string, double> parameters;
-    std::string cohesion;  // none | sjkr | sjkr2
+    std::string cohesion; // none | sjkr | sjkr2
     double cohesionEnergyDensity = 0;
+    double parameter(const std::string& name) const { return parameters.at(name); }
 };
 
 struct DemSettings {
     std::map<std::string, Material> materials;
     std::vector<ParticleType> types;
     ContactModel contact;
-    std::vector<std::string> liggghtsCommands;  // expert pass-through, appended as given
+    std::vector<std::string> liggghtsCommands; // expert pass-through, run after the set-up
 };
 
 const std::vector<std::string>& particleRoles();
@@ -47,19 +55,29 @@ const std::vector<std::string>& contactModels();
 DemSettings readDemSettings(const Dict& dem);
 
 struct CompressionSettings {
-    std::string dieSource;  // geometry | stl
+    std::string dieSource;  // geometry (system/geometry.yaml) | cylinder | stl
+    double dieDiameter = 0; // m; cylinder only (geometry: from geometry.yaml)
+    double dieDepth = 0;    // m
     long long particleCount = 0;
-    double fillMass = 0;    // kg; 0 when given as a count
+    double fillMass = 0; // kg; 0 when given as a count
     long long packingSeed = 0;
+    double insertionVelocity = 0; // m/s downwards at insertion
+    double pourMaxTime = 0;       // s of DEM time at most for pouring and settling
+    double settledVelocity = 0;   // m/s: the bed is settled when every particle is slower
     double punchVelocity = 0;
-    std::string stopType;   // force | displacement | solidFraction
-    double stopValue = 0;
+    std::string stopType; // force | displacement | solidFraction
+    double stopValue = 0; // N, m or -
     double holdTime = 0, unloadingVelocity = 0, ejectionVelocity = 0;
     bool lubricated = false;
     double wallFriction = 0;
-    double timeStep = 0;    // s; 0 = auto
+    double timeStep = 0;        // s; 0 = auto
+    double stepsPerContact = 0; // auto step: contact time / stepsPerContact
+    double sampleInterval = 0;  // s of DEM time between rows of punch.csv
 };
 
 CompressionSettings readCompressionSettings(const Dict& compression);
+
+// A given step must resolve the stiffest contact with at least this many steps.
+constexpr double minStepsPerContact = 10.0;
 
 } // namespace tabletsim::dem

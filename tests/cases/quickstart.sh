@@ -5,7 +5,7 @@
 . "$(dirname "$0")/copyTutorial.sh" "$1" "$2" quickstart
 
 ./Allrun > allrun.out 2>&1 || { cat allrun.out; fail "Allrun failed"; }
-for log in log.makeUspGeometry log.checkCase log.compareProfiles; do
+for log in log.compactTablet log.makeUspGeometry log.checkCase log.compareProfiles; do
   [ -f "$log" ] || fail "$log missing"
   [ "$(tail -n 1 "$log")" = End ] || fail "$log does not end with End"
   for field in Application Version Command Date Host Ranks Case Libraries; do
@@ -18,7 +18,8 @@ for stl in vessel paddle die punch; do
 done
 grep -q "no errors" log.checkCase || fail "checkCase found errors"
 ./Allrun > again.out 2>&1 || fail "second Allrun failed"
-[ "$(grep -c '^Skipping' again.out)" = 3 ] || { cat again.out; fail "second Allrun did not skip its three steps"; }
+[ "$(grep -c '^Skipping' again.out)" = 4 ] || { cat again.out; fail "second Allrun did not skip its four steps"; }
+ls compaction/*/tablet.yaml > /dev/null 2>&1 || fail "no tablet.yaml from compactTablet"
 grep -q "f2 = " log.compareProfiles || fail "compareProfiles reported no f2"
 [ -s profiles/profiles.png ] || fail "no profile plot"
 # runParallel takes the ranks from system/decompose.yaml and runs under mpirun -parallel.

@@ -1,0 +1,627 @@
+// The compaction run: pour, press, hold, unload, eject, each a loop of short LIGGGHTS runs
+// ("sample chunks") between which the punch force is read and the punch velocities changed.
+#include "Compaction.h"
+
+#include "core/Case.h"
+#include "core/Control.h"
+#include "core/Error.h"
+#include "core/Log.h"
+#include "core/TimeName.h"
+#include "dem/Heckel.h"
+#include "dem/Liggghts.h"
+#include "io/Checksum.h"
+#include "io/CsvWriter.h"
+#include "io/PvdCollection.h"
+#include "io/TimeFolder.h"
+#include "io/VtkWriters.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <numbers>
+#include <sstream>
+
+namespace tabletsim::dem {
+
+namespace fs = std::filesystem;
+using std::numbers::pi;
+
+namespace {
+
+enum class Phase { pour = 0, load = 1, hold = 2, unload = 3, eject = 4, relax = 5 };
+const char* phaseName(Phase p) {
+    static const char* names[] = {"pour", "load", "hold", "unload", "eject", "relax"};
+    return names[static_cast<int>(p)];
+}
+
+std::string num(double v) {
+    std::ostringstream s;
+    s << std::setprecision(10) << v;
+    return s.str();
+}
+
+struct Sample {
+    double time = 0, displacement = 0, upperForce = 0, lowerForce = 0, wallPressure = 0, upperPressure_MPa = 0;
+    double solidFraction = 0;
+    Phase phase = Phase::pour;
+};
+
+// Contacts between particles (overlap > 0) per particle, on a uniform grid of cells of one
+// largest diameter.
+// The particle state a restart must reproduce exactly: tags, positions, velocities, radii.
+std::string particleHash(const Particles& p) {
+    io::Fnv1a64 h;
+    h.update(p.tag.data(), p.tag.size() * sizeof(std::int32_t));
+    h.update(p.x.data(), p.x.size() * sizeof(double));
+    h.update(p.v.data(), p.v.size() * sizeof(double));
+    h.update(p.radius.data(), p.radius.size() * sizeof(double));
+    return io::hex(h.value());
+}
+
+std::vector<std::int32_t> coordination(const Particles& p) {
+    const std::size_t n = p.size();
+    std::vector<std::int32_t> z(n, 0);
+    if (n == 0) return z;
+    const double cell = 2.0 * *std::max_element(p.radius.begin(), p.radius.end());
+    double lo[3] = {1e300, 1e300, 1e300};
+    for (std::size_t i = 0; i < n; ++i)
+        for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], p.x[3 * i + d]);
+    const auto key = [&](std::size_t i, int d) {
+        return static_cast<long long>(std::floor((p.x[3 * i + d] - lo[d]) / cell));
+    };
+    std::map<std::array<long long, 3>, std::vector<std::size_t>> grid;
+    for (std::size_t i = 0; i < n; ++i) grid[{key(i, 0), key(i, 1), key(i, 2)}].push_back(i);
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::array<long long, 3> k{key(i, 0), key(i, 1), key(i, 2)};
+        for (long long a = -1; a <= 1; ++a)
+            for (long long b = -1; b <= 1; ++b)
+                for (long long c = -1; c <= 1; ++c) {
+                    auto it = grid.find({k[0] + a, k[1] + b, k[2] + c});
+                    if (it == grid.end()) continue;
+                    for (std::size_t j : it->second) {
+                        if (j == i) continue;
+                        double d2 = 0;
+                        for (int d = 0; d < 3; ++d) d2 += std::pow(p.x[3 * i + d] - p.x[3 * j + d], 2);
+                        const double rs = p.radius[i] + p.radius[j];
+                        if (d2 < rs * rs) ++z[i];
+                    }
+                }
+    }
+    return z;
+}
+
+class CompactionRunner {
+public:
+    CompactionRunner(const Case& c, MPI_Comm comm, const DemSettings& dem, const CompressionSettings& s,
+                     const CompactionPlan& p)
+        : case_(c), comm_(comm), dem_(dem), s_(s), p_(p) {
+        MPI_Comm_rank(comm, &rank_);
+        work_ = c.root() / "compaction" / "liggghts";
+        post_ = c.postProcessing("compaction") / "0";
+        if (rank_ == 0) {
+            fs::create_directories(work_);
+            writeMeshes(p, work_);
+            fs::create_directories(post_);
+        }
+        MPI_Barrier(comm);
+        chunk_ = std::max<long long>(1, std::llround(s.sampleInterval / p.timeStep));
+    }
+
+    CompactionSummary run() {
+        const auto start = std::chrono::steady_clock::now();
+        lastProgress_ = start;
+        auto& o = Log::out();
+        // A poured bed to continue from (control.yaml startFrom), or none: start from rest.
+        std::optional<io::TimeEntry> from =
+            io::startTime(case_.root() / "compaction", readControl(case_.dictionary("control")));
+        io::TimeInfo fromInfo;
+        if (from) {
+            fromInfo = io::readTimeInfo(from->folder);
+            const std::string stage = fromInfo.extra["stage"] ? fromInfo.extra["stage"].as<std::string>() : "";
+            if (stage == "ejected") {
+                o << "\ncompaction/" << from->folder.filename().string()
+                  << " holds the ejected tablet: the compaction is complete (Allclean, or remove compaction/, to run "
+                     "it again)\n";
+                return summary_;
+            }
+            if (stage != "poured") {
+                // Only a poured bed continues; a later stage starts again from its pour.
+                from.reset();
+                for (const auto& e : io::listTimes(case_.root() / "compaction")) {
+                    const io::TimeInfo i = io::readTimeInfo(e.folder);
+                    if (i.extra["stage"] && i.extra["stage"].as<std::string>() == "poured") {
+                        from = e;
+                        fromInfo = i;
+                    }
+                }
+            }
+        }
+        Liggghts lig(comm_, work_ / (from ? "log.liggghts.restart" : "log.liggghts"));
+        lig_ = &lig;
+        if (from) {
+            t_ = fromInfo.time;
+            input_ = "compaction/" + from->folder.filename().string();
+            o << "\nContinuing from the poured bed in compaction/" << from->folder.filename().string() << " (t = " << t_
+              << " s)\n";
+            lig.commands(setupCommands(p_, dem_, s_, work_, from->folder / "liggghts.restart"));
+            if (!dem_.liggghtsCommands.empty()) lig.commands(dem_.liggghtsCommands);
+            restartCsv(t_);
+            const Particles all = lig.gather();
+            int same = 1;
+            if (rank_ == 0) same = particleHash(all) == fromInfo.extra["particleHash"].as<std::string>("");
+            MPI_Bcast(&same, 1, MPI_INT, 0, comm_);
+            if (!same)
+                throw Error("the LIGGGHTS restart of compaction/" + from->folder.filename().string() +
+                            " does not give the particle state that was written there");
+            o << "Particle state identical to the one written (" << lig.particleCount() << " particles, hash "
+              << fromInfo.extra["particleHash"].as<std::string>("") << ")\n";
+            checkCount("restart");
+        } else {
+            lig.commands(setupCommands(p_, dem_, s_, work_));
+            if (!dem_.liggghtsCommands.empty()) {
+                o << "Pass-through LIGGGHTS commands from system/dem.yaml liggghts:\n";
+                lig.commands(dem_.liggghtsCommands);
+            }
+            if (rank_ == 0)
+                csv_ = std::make_unique<io::CsvWriter>(post_ / "punch.csv", columns(), io::CsvWriter::Mode::overwrite);
+
+            // Pour: insert, let the bed settle under gravity.
+            o << "\nPour: " << p_.particleCount
+              << " particles into the die, insertion region up to z = " << p_.insertTop * 1e3 << " mm\n"
+              << std::flush;
+            lig.screenOn(true);
+            lig.run(1, true);
+            lig.screenOn(false);
+            if (lig.particleCount() != p_.particleCount)
+                throw Error("LIGGGHTS inserted " + std::to_string(lig.particleCount()) + " of " +
+                            std::to_string(p_.particleCount) +
+                            " particles: the insertion region (up to z = " + num(p_.insertTop) + " m) is too crowded");
+            settle();
+            checkCount("pour");
+            if (const long long out = lig.countOutside(p_.dieRadius); out > 0)
+                throw Error(std::to_string(out) +
+                            " particles landed outside the die during the pour: lower fill.insertionVelocity");
+            writeFolder("poured");
+        }
+
+        const long long firstStep = from ? lig.step() : 0;
+        // The upper punch just above the bed, then the press.
+        bedTop_ = lig.maxTop();
+        zUpper_ = zUpper0_ = bedTop_ + 0.1 * p_.minRadius;
+        lig.command("unfix walls");
+        if (!from) lig.command("unfix feed");
+        lig.commands(
+            {"fix upper all mesh/surface/stress file " + (work_ / "punch.stl").string() + " type " +
+                 std::to_string(p_.punchType) + " move 0 0 " + num(zUpper0_),
+             "variable zero equal 0", "variable vUpper equal 0", "variable vLower equal 0",
+             "fix moveUpper all move/mesh mesh upper linear/variable v_zero v_zero v_vUpper",
+             "fix moveLower all move/mesh mesh lower linear/variable v_zero v_zero v_vLower",
+             "fix walls all wall/gran " + wallModel() + " mesh n_meshes 4 meshes dieA dieB lower upper" + settings()});
+        lig.run(0, true);
+        if (rank_ == 0) {
+            std::ofstream in(work_ / (from ? "in.compaction.restart" : "in.compaction"));
+            in << lig.script();
+        }
+        o << "Bed settled at t = " << t_ << " s: top at " << bedTop_ * 1e3 << " mm, solid fraction "
+          << solidFraction(bedTop_) << "\n\nPress: punch at " << s_.punchVelocity << " m/s until " << s_.stopType << " "
+          << s_.stopValue << "\n"
+          << std::flush;
+        press();
+        writeFolder("pressed");
+        hold();
+        unload();
+        checkCount("press");
+        eject();
+        checkCount("eject");
+        const std::string last = writeFolder("ejected", true);
+        summary_.steps = lig.step() - firstStep;
+        summary_.wallTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        lig_ = nullptr;
+        if (rank_ == 0) postProcess();
+        o << "\nTablet in compaction/" << last << ": " << summary_.particleCount << " particles, "
+          << summary_.mass * 1e6 << " mg, height " << summary_.height * 1e3 << " mm, solid fraction "
+          << summary_.solidFraction << "\n  maximum punch force " << summary_.maxForce << " N ("
+          << summary_.maxPressure_MPa << " MPa), residual displacement " << summary_.residualDisplacement * 1e3
+          << " of " << summary_.maxDisplacement * 1e3 << " mm, elastic recovery " << 100 * summary_.elasticRecovery
+          << " %, ejection force " << summary_.ejectionForce << " N\n"
+          << "  " << summary_.steps << " DEM steps in " << summary_.wallTime
+          << " s: " << 1e6 * summary_.wallTime / summary_.steps << " us per step, "
+          << summary_.particleCount * summary_.steps / summary_.wallTime << " particle-steps/s\n";
+        return summary_;
+    }
+
+private:
+    static std::vector<std::string> columns() {
+        return {"time [s]",
+                "upper punch displacement [m]",
+                "upper punch force [N]",
+                "lower punch force [N]",
+                "die wall radial pressure [Pa]",
+                "upper punch pressure [MPa]",
+                "solid fraction [-]",
+                "phase [-]"};
+    }
+
+    std::string wallModel() const {
+        const ContactLaw& law = contactLaw(dem_.contact.type);
+        return "model " + law.liggghtsModel() + " tangential history" +
+               (dem_.contact.cohesion != "none" ? " cohesion " + dem_.contact.cohesion : "") + " rolling_friction cdt";
+    }
+    std::string settings() const {
+        const std::string s = contactLaw(dem_.contact.type).liggghtsSettings();
+        return s.empty() ? s : " " + s;
+    }
+
+    double dieArea() const { return pi * p_.dieRadius * p_.dieRadius; }
+    double solidFraction(double height) const { return height > 0 ? p_.solidVolume / (dieArea() * height) : 0.0; }
+
+    void setVelocities(double upper, double lower) {
+        vUpper_ = upper;
+        vLower_ = lower;
+        lig_->execute("variable vUpper equal " + num(upper));
+        lig_->execute("variable vLower equal " + num(lower));
+    }
+
+    // One chunk of steps, then the forces; a row of punch.csv.
+    Sample advance(Phase phase, bool upperPresent = true) {
+        const bool progress = std::chrono::steady_clock::now() - lastProgress_ > std::chrono::seconds(10);
+        if (progress) lig_->screenOn(true);
+        lig_->run(chunk_);
+        if (progress) lig_->screenOn(false);
+        const double dt = chunk_ * p_.timeStep;
+        t_ += dt;
+        zUpper_ += vUpper_ * dt;
+        zLower_ += vLower_ * dt;
+        Sample smp;
+        smp.time = t_;
+        smp.phase = phase;
+        smp.displacement = upperPresent ? zUpper0_ - zUpper_ : 0.0;
+        // Particles push the upper punch up (+z) and the lower punch down.
+        smp.upperForce = upperPresent ? lig_->fixVector("upper", 2) : 0.0;
+        smp.lowerForce = -lig_->fixVector("lower", 2);
+        // Each half of the die wall takes the radial pressure times its projected area D·h.
+        const double top = upperPresent ? std::min(zUpper_, p_.dieDepth) : std::min(bedTop_, p_.dieDepth);
+        const double h = std::max(top - std::max(zLower_, 0.0), 1e-12);
+        const double fx = lig_->fixVector("dieA", 0) - lig_->fixVector("dieB", 0);
+        smp.wallPressure = fx / (2.0 * 2.0 * p_.dieRadius * h);
+        smp.upperPressure_MPa = smp.upperForce / dieArea() * 1e-6;
+        smp.solidFraction = upperPresent ? solidFraction(zUpper_ - zLower_) : 0.0;
+        if (csv_)
+            csv_->row({smp.time, smp.displacement, smp.upperForce, smp.lowerForce, smp.wallPressure,
+                       smp.upperPressure_MPa, smp.solidFraction, static_cast<double>(static_cast<int>(phase))});
+        if (progress) {
+            lastProgress_ = std::chrono::steady_clock::now();
+            Log::out() << "  " << phaseName(phase) << ": t = " << t_ << " s, step " << lig_->step() << ", displacement "
+                       << smp.displacement * 1e3 << " mm, upper punch force " << smp.upperForce << " N\n"
+                       << std::flush;
+        }
+        return smp;
+    }
+
+    // A continued run keeps the rows of punch.csv up to its start and goes on from there.
+    void restartCsv(double t) {
+        if (rank_ != 0) return;
+        std::vector<std::vector<double>> keep;
+        std::ifstream in(post_ / "punch.csv");
+        std::string line;
+        std::getline(in, line);
+        while (std::getline(in, line)) {
+            std::vector<double> row;
+            std::stringstream ss(line);
+            std::string cell;
+            while (std::getline(ss, cell, ',')) row.push_back(std::stod(cell));
+            if (!row.empty() && row[0] <= t * (1 + 1e-12)) keep.push_back(row);
+        }
+        in.close();
+        csv_ = std::make_unique<io::CsvWriter>(post_ / "punch.csv", columns(), io::CsvWriter::Mode::overwrite);
+        for (const auto& r : keep) csv_->row(r);
+    }
+
+    void settle() {
+        while (true) {
+            advance(Phase::pour, false);
+            const double vrms = lig_->rmsSpeed();
+            if (vrms < s_.settledVelocity) break;
+            if (t_ >= s_.pourMaxTime) {
+                Log::warning("the bed did not settle within fill.maxTime = " + num(s_.pourMaxTime) +
+                             " s (rms particle speed " + num(vrms) +
+                             " m/s > fill.settledVelocity): pressing it as it is; raise fill.maxTime");
+                break;
+            }
+        }
+    }
+
+    void checkCount(const std::string& stage) {
+        if (lig_->particleCount() != p_.particleCount)
+            throw Error("after the " + stage + " LIGGGHTS holds " + std::to_string(lig_->particleCount()) + " of " +
+                        std::to_string(p_.particleCount) +
+                        " particles: some left the die (check the punch clearance and the time step)");
+    }
+
+    bool stopReached(const Sample& smp) {
+        if (s_.stopType == "force") return smp.upperForce >= s_.stopValue;
+        if (s_.stopType == "solidFraction") return smp.solidFraction >= s_.stopValue;
+        if (contactDisplacement_ < 0 && smp.upperForce > 0) contactDisplacement_ = smp.displacement;
+        return contactDisplacement_ >= 0 && smp.displacement - contactDisplacement_ >= s_.stopValue;
+    }
+
+    void press() {
+        setVelocities(-s_.punchVelocity, 0.0);
+        while (true) {
+            const Sample smp = advance(Phase::load);
+            loadPressure_.push_back(smp.upperPressure_MPa);
+            loadSolidFraction_.push_back(smp.solidFraction);
+            record(smp);
+            if (stopReached(smp)) break;
+            if (zUpper_ - zLower_ < 2.0 * p_.minRadius || smp.solidFraction > 0.99) {
+                Log::warning("the punch reached solid fraction " + num(smp.solidFraction) + " before punch.stop (" +
+                             s_.stopType + " " + num(s_.stopValue) + "): stopped there; lower punch.stop.value");
+                break;
+            }
+        }
+        summary_.minHeight = zUpper_ - zLower_;
+        summary_.maxSolidFraction = solidFraction(summary_.minHeight);
+    }
+
+    void record(const Sample& smp) {
+        summary_.maxForce = std::max(summary_.maxForce, smp.upperForce);
+        summary_.maxPressure_MPa = std::max(summary_.maxPressure_MPa, smp.upperPressure_MPa);
+        summary_.maxDisplacement = std::max(summary_.maxDisplacement, smp.displacement);
+    }
+
+    void hold() {
+        setVelocities(0.0, 0.0);
+        const double end = t_ + s_.holdTime;
+        while (t_ < end - 0.5 * chunk_ * p_.timeStep) record(advance(Phase::hold));
+    }
+
+    void unload() {
+        // Until the punch is free of the tablet and one particle diameter above where it freed.
+        setVelocities(s_.unloadingVelocity, 0.0);
+        double freedAt = 0;
+        bool free = false;
+        while (!free || zUpper_ < freedAt + 2.0 * p_.maxRadius) {
+            const Sample smp = advance(Phase::unload);
+            if (!free && smp.upperForce <= 0) {
+                free = true;
+                freedAt = zUpper_;
+                summary_.residualDisplacement = smp.displacement;
+            }
+        }
+    }
+
+    void eject() {
+        Log::out() << "Eject: lower punch at " << s_.ejectionVelocity << " m/s to the die top\n" << std::flush;
+        setVelocities(s_.ejectionVelocity, s_.ejectionVelocity);
+        while (zLower_ < p_.dieDepth) {
+            const Sample smp = advance(Phase::eject);
+            summary_.ejectionForce = std::max(summary_.ejectionForce, smp.lowerForce);
+        }
+        // Let the free tablet relax before it is measured.
+        setVelocities(0.0, 0.0);
+        for (int i = 0; i < 5; ++i) advance(Phase::relax);
+    }
+
+    // Collective: a complete compaction/<t>/ folder; returns its name.
+    std::string writeFolder(const std::string& stage, bool tablet = false) {
+        std::unique_ptr<io::TimeFolderWriter> writer;
+        std::string path;
+        if (rank_ == 0) {
+            writer = std::make_unique<io::TimeFolderWriter>(case_.root() / "compaction", t_);
+            path = writer->path().string();
+        }
+        int length = static_cast<int>(path.size());
+        MPI_Bcast(&length, 1, MPI_INT, 0, comm_);
+        path.resize(length);
+        MPI_Bcast(path.data(), length, MPI_CHAR, 0, comm_);
+        lig_->execute("write_restart " + (fs::path(path) / "liggghts.restart").string());
+        const Particles all = lig_->gather();
+        if (tablet) measureTablet(all);
+        if (rank_ != 0) return {};
+        const auto z = coordination(all);
+        std::vector<double> radius = all.radius, mass = all.mass;
+        const std::vector<io::PointArray> arrays{{"radius [m]", 1, std::span<const double>(radius)},
+                                                 {"mass [kg]", 1, std::span<const double>(mass)},
+                                                 {"type [-]", 1, std::span<const std::int32_t>(all.type)},
+                                                 {"id [-]", 1, std::span<const std::int32_t>(all.tag)},
+                                                 {"velocity [m/s]", 3, std::span<const double>(all.v)},
+                                                 {"force [N]", 3, std::span<const double>(all.f)},
+                                                 {"coordination [-]", 1, std::span<const std::int32_t>(z)}};
+        io::writeParticles(writer->path() / "particles.vtp", all.x, arrays);
+        writer->addStateFile("liggghts.restart");
+        if (tablet) writeTablet(writer->path() / "tablet.yaml", all, z);
+        io::TimeInfo info;
+        info.time = t_;
+        info.step = lig_->step();
+        info.dt = p_.timeStep;
+        info.application = "compactTablet";
+        info.input = input_;
+        info.extra["stage"] = stage;
+        info.extra["upperPunch"] = zUpper_;
+        info.extra["lowerPunch"] = zLower_;
+        info.extra["particleHash"] = particleHash(all);
+        const std::string name = writer->name();
+        const fs::path folder = writer->commit(info);
+        // One ParaView collection over the stages; a continued run drops what came after its start.
+        auto pvd = io::PvdCollection::loadOrCreate(fs::absolute(case_.root() / "compaction" / "particles.pvd"));
+        pvd.dropAfter(t_ - 0.5 * p_.timeStep);
+        pvd.add(t_, fs::absolute(folder / "particles.vtp"));
+        double totalMass = 0;
+        for (double m : all.mass) totalMass += m;
+        Log::out() << "Wrote compaction/" << name << " (" << stage << "): " << all.size() << " particles, "
+                   << std::setprecision(10) << totalMass << " kg\n"
+                   << std::setprecision(6) << std::flush;
+        return name;
+    }
+
+    // The tablet is what stands on the lower punch; a particle that rolled off lies on the floor.
+    void measureTablet(const Particles& all) {
+        if (rank_ != 0) return;
+        double top = -1e300, radial = 0;
+        summary_.particleCount = 0;
+        summary_.mass = 0;
+        onTablet_.assign(all.size(), 0);
+        for (std::size_t i = 0; i < all.size(); ++i) {
+            if (all.x[3 * i + 2] < zLower_) continue;
+            onTablet_[i] = 1;
+            ++summary_.particleCount;
+            summary_.mass += all.mass[i];
+            top = std::max(top, all.x[3 * i + 2] + all.radius[i]);
+            radial = std::max(radial, std::hypot(all.x[3 * i], all.x[3 * i + 1]) + all.radius[i]);
+        }
+        offTablet_ = static_cast<long long>(all.size()) - summary_.particleCount;
+        if (offTablet_ > 0)
+            Log::warning(std::to_string(offTablet_) +
+                         " particles rolled off the ejected tablet (the contact model holds no "
+                         "cohesion to keep them): tablet.yaml counts the " +
+                         std::to_string(summary_.particleCount) + " on the lower punch");
+        summary_.height = top - zLower_;
+        diameter_ = 2.0 * radial;
+        double volume = 0;
+        for (std::size_t i = 0; i < all.size(); ++i)
+            if (onTablet_[i]) volume += 4.0 / 3.0 * pi * std::pow(all.radius[i], 3);
+        summary_.solidFraction = volume / (pi * radial * radial * summary_.height);
+        summary_.elasticRecovery = (summary_.height - summary_.minHeight) / summary_.minHeight;
+    }
+
+    void writeTablet(const fs::path& file, const Particles& all, const std::vector<std::int32_t>& z) {
+        double zsum = 0;
+        for (std::size_t i = 0; i < z.size(); ++i)
+            if (onTablet_[i]) zsum += z[i];
+        summary_.meanCoordination = summary_.particleCount ? zsum / summary_.particleCount : 0.0;
+        YAML::Emitter e;
+        e << YAML::BeginMap;
+        e << YAML::Key << "format" << YAML::Value << 1;
+        e << YAML::Key << "particleCount" << YAML::Value << summary_.particleCount;
+        e << YAML::Key << "totalMass" << YAML::Value << summary_.mass << YAML::Comment("kg");
+        e << YAML::Key << "particlesOffTablet" << YAML::Value << offTablet_ << YAML::Comment("rolled off at ejection");
+        e << YAML::Key << "types" << YAML::Value << YAML::BeginSeq;
+        double apiMass = 0;
+        for (std::size_t t = 0; t < dem_.types.size(); ++t) {
+            long long n = 0;
+            double m = 0;
+            for (std::size_t i = 0; i < all.size(); ++i)
+                if (onTablet_[i] && all.type[i] == static_cast<int>(t + 1)) {
+                    ++n;
+                    m += all.mass[i];
+                }
+            if (dem_.types[t].role == "api") apiMass += m;
+            e << YAML::BeginMap << YAML::Key << "name" << YAML::Value << dem_.types[t].name << YAML::Key
+              << "liggghtsType" << YAML::Value << t + 1 << YAML::Key << "role" << YAML::Value << dem_.types[t].role
+              << YAML::Key << "material" << YAML::Value << dem_.types[t].material << YAML::Key << "count" << YAML::Value
+              << n << YAML::Key << "mass" << YAML::Value << m << YAML::EndMap;
+        }
+        e << YAML::EndSeq;
+        e << YAML::Key << "apiMass" << YAML::Value << apiMass << YAML::Comment("kg, the label claim");
+        e << YAML::Key << "height" << YAML::Value << summary_.height << YAML::Comment("m, after ejection");
+        e << YAML::Key << "diameter" << YAML::Value << diameter_ << YAML::Comment("m");
+        e << YAML::Key << "solidFraction" << YAML::Value << summary_.solidFraction;
+        e << YAML::Key << "solidFractionAtMaximumForce" << YAML::Value << summary_.maxSolidFraction;
+        e << YAML::Key << "meanCoordination" << YAML::Value << summary_.meanCoordination;
+        e << YAML::Key << "maximumPunchForce" << YAML::Value << summary_.maxForce << YAML::Comment("N");
+        e << YAML::Key << "maximumPunchPressure" << YAML::Value << summary_.maxPressure_MPa << YAML::Comment("MPa");
+        e << YAML::Key << "residualDisplacement" << YAML::Value << summary_.residualDisplacement << YAML::Comment("m");
+        e << YAML::Key << "maximumDisplacement" << YAML::Value << summary_.maxDisplacement << YAML::Comment("m");
+        e << YAML::Key << "elasticRecovery" << YAML::Value << summary_.elasticRecovery
+          << YAML::Comment("(height after ejection - height at maximum force) / height at maximum force");
+        e << YAML::Key << "ejectionForce" << YAML::Value << summary_.ejectionForce
+          << YAML::Comment("N, maximum on the lower punch");
+        e << YAML::Key << "lowerPunch" << YAML::Value << zLower_ << YAML::Comment("m, the tablet stands on it");
+        e << YAML::Key << "contactModel" << YAML::Value << dem_.contact.type;
+        e << YAML::Key << "timeStep" << YAML::Value << p_.timeStep << YAML::Comment("s");
+        e << YAML::Key << "restart" << YAML::Value << "liggghts.restart";
+        e << YAML::Key << "input" << YAML::Value << "../liggghts/in.compaction";
+        e << YAML::EndMap;
+        std::ofstream(file) << e.c_str() << '\n';
+    }
+
+    void postProcess() {
+        auto& o = Log::out();
+        try {
+            const HeckelFit fit = fitHeckel(loadPressure_, loadSolidFraction_);
+            {
+                io::CsvWriter h(post_ / "heckel.csv", {"punch pressure [MPa]", "ln(1/(1-D)) [-]"},
+                                io::CsvWriter::Mode::overwrite);
+                for (std::size_t i = 0; i < loadPressure_.size(); ++i)
+                    if (loadPressure_[i] > 0 && loadSolidFraction_[i] < 1)
+                        h.row({loadPressure_[i], std::log(1.0 / (1.0 - loadSolidFraction_[i]))});
+            }
+            YAML::Emitter e;
+            e << YAML::BeginMap << YAML::Key << "format" << YAML::Value << 1 << YAML::Key << "yieldPressure"
+              << YAML::Value << fit.yieldPressure << YAML::Comment("MPa, 1/slope") << YAML::Key << "slope"
+              << YAML::Value << fit.slope << YAML::Comment("1/MPa") << YAML::Key << "intercept" << YAML::Value
+              << fit.intercept << YAML::Key << "r2" << YAML::Value << fit.r2 << YAML::Key << "pressureRange"
+              << YAML::Value << YAML::Flow << YAML::BeginSeq << fit.pressureLow << fit.pressureHigh << YAML::EndSeq
+              << YAML::Comment("MPa") << YAML::Key << "points" << YAML::Value << fit.points << YAML::Key << "rule"
+              << YAML::Value << heckelRule() << YAML::EndMap;
+            std::ofstream(post_ / "heckel.yaml") << e.c_str() << '\n';
+            o << "Heckel: yield pressure " << fit.yieldPressure << " MPa (R^2 = " << fit.r2 << ") fitted over "
+              << fit.pressureLow << " - " << fit.pressureHigh << " MPa, " << fit.points
+              << " points; rule: " << heckelRule() << '\n';
+            plot(fit);
+        } catch (const Error& e) {
+            Log::warning(std::string("no Heckel fit: ") + e.what());
+            plot(std::nullopt);
+        }
+    }
+
+    void plot(const std::optional<HeckelFit>& fit) {
+        std::ofstream gp(post_ / "plot.gp");
+        gp << "set terminal pngcairo size 900,600 noenhanced\nset datafile separator ','\nset key top left\nset grid\n"
+           << "set output 'force-displacement.png'\nset xlabel 'upper punch displacement [mm]'\nset ylabel 'upper "
+              "punch force [N]'\n"
+           << "set title 'compaction: loading, hold, unloading'\nset xrange [0:" << 1.1e3 * summary_.maxDisplacement
+           << "]\n"
+           << "plot 'punch.csv' skip 1 using ($2*1e3):($8==1?$3:1/0) with lines lw 2 title 'loading', \\\n"
+           << "     '' skip 1 using ($2*1e3):($8==2?$3:1/0) with lines lw 2 title 'hold', \\\n"
+           << "     '' skip 1 using ($2*1e3):($8==3?$3:1/0) with lines lw 2 title 'unloading'\n";
+        if (fit)
+            gp << "set output 'heckel.png'\nset xlabel 'punch pressure [MPa]'\nset ylabel 'ln(1/(1-D))'\nset title "
+                  "'Heckel plot, yield pressure "
+               << fit->yieldPressure
+               << " MPa'\nplot 'heckel.csv' skip 1 using 1:2 with points pt 7 ps 0.5 title 'loading', " << fit->slope
+               << "*x+" << fit->intercept << " with lines lw 2 title sprintf('fit over %g-%g MPa', " << fit->pressureLow
+               << ", " << fit->pressureHigh << ")\n";
+        gp.close();
+        const std::string cmd = "cd '" + post_.string() + "' && gnuplot plot.gp > gnuplot.log 2>&1";
+        if (std::system(cmd.c_str()) != 0)
+            Log::warning("gnuplot failed or is missing (apt-get install gnuplot-nox): no PNG plots; see " +
+                         (post_ / "gnuplot.log").string());
+        else
+            Log::out() << "Plots: " << (post_ / "force-displacement.png").string() << (fit ? ", heckel.png" : "")
+                       << '\n';
+    }
+
+    const Case& case_;
+    MPI_Comm comm_;
+    const DemSettings& dem_;
+    const CompressionSettings& s_;
+    const CompactionPlan& p_;
+    int rank_ = 0;
+    fs::path work_, post_;
+    long long chunk_ = 1;
+    Liggghts* lig_ = nullptr;
+    std::unique_ptr<io::CsvWriter> csv_;
+    double t_ = 0, zUpper_ = 0, zUpper0_ = 0, zLower_ = 0, vUpper_ = 0, vLower_ = 0, bedTop_ = 0, diameter_ = 0;
+    double contactDisplacement_ = -1;
+    std::string input_ = "none";
+    std::vector<char> onTablet_;
+    long long offTablet_ = 0;
+    std::vector<double> loadPressure_, loadSolidFraction_;
+    CompactionSummary summary_;
+    std::chrono::steady_clock::time_point lastProgress_;
+};
+
+} // namespace
+
+CompactionSummary runCompaction(const Case& c, MPI_Comm comm, const DemSettings& dem, const CompressionSettings& s,
+                                const CompactionPlan& p) {
+    return CompactionRunner(c, comm, dem, s, p).run();
+}
+
+} // namespace tabletsim::dem

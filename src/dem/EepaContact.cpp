@@ -1,0 +1,55 @@
+// EEPA, the Edinburgh elasto-plastic adhesion model (Thakur et al. 2014), as LIGGGHTS'
+// `edinburgh/stiffness` with fixKc: the seed's k1, k2, k_adh are absolute stiffnesses, so
+// K_elastic = k1, kn2k1 = k2/k1 (UnloadingStiffness) and kn2kc = k_adh/k1. Loading follows
+// k1·δ^n, unloading k2·(δ^n − δp^n), adhesion −k_adh·δ^x, plus the constant pull-off f0.
+#include "ContactLaw.h"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+namespace tabletsim::dem {
+
+namespace {
+
+// Overlap at which a non-linear branch is linearised for the time step: the seed's tablets
+// reach an average overlap of 10 % of the radius (seed §3.4.2).
+constexpr double referenceOverlapFraction = 0.1;
+
+class EepaContact final : public ContactLaw {
+public:
+    std::string name() const override { return "edinburgh"; }
+    std::string liggghtsModel() const override { return "edinburgh/stiffness"; }
+    std::string liggghtsSettings() const override { return "fixKc on"; }
+
+    std::vector<std::string> properties(const ContactModel& m, int types) const override {
+        const double k1 = m.parameter("loadingStiffness");
+        return {pairProperty("eepaK1", "LoadingStiffness", types, k1),
+                pairProperty("eepaK2", "UnloadingStiffness", types, m.parameter("unloadingStiffness") / k1),
+                pairProperty("eepaKadh", "coefficientAdhesionStiffness", types, m.parameter("adhesionStiffness") / k1),
+                pairProperty("eepaF0", "pullOffForce", types, m.parameter("pullOffForce")),
+                // Used only without fixKc; LIGGGHTS still asks for it.
+                pairProperty("eepaGamma", "surfaceEnergy", types, 0.0),
+                scalarProperty("eepaN", "overlapExponent", m.parameter("overlapExponent")),
+                scalarProperty("eepaX", "adhesionExponent", m.parameter("adhesionExponent"))};
+    }
+
+    ContactTime contactTime(const ContactModel& m, const ContactPair& p) const override {
+        // The unloading branch k2·δ^n is the stiffest: dF/dδ = n·k2·δ^(n−1).
+        const double n = m.parameter("overlapExponent"), k2 = m.parameter("unloadingStiffness");
+        const double delta = referenceOverlapFraction * p.radius;
+        const double stiffness = n * k2 * std::pow(delta, n - 1.0);
+        std::ostringstream branch;
+        branch << "EEPA unloading branch k2 = " << k2 << " N/m^" << n;
+        if (n != 1.0) branch << " (" << stiffness << " N/m at an overlap of 10 % of r = " << p.radius << " m)";
+        return {std::numbers::pi * std::sqrt(p.effectiveMass / stiffness), branch.str()};
+    }
+};
+
+} // namespace
+
+std::unique_ptr<ContactLaw> makeEepaContact() {
+    return std::make_unique<EepaContact>();
+}
+
+} // namespace tabletsim::dem

@@ -1,0 +1,15 @@
+# The fill mass of pureApi (1.6 g) in the 10 mm die of etc/geometry.yaml, pressed to solid
+# fraction 0.8 as the seed's Figs. 4.8-4.9, then unloaded and ejected.
+format: 1
+die:
+  source: geometry
+fill:
+  mass: 1.6e-3               # kg: the fill mass of pureApi (902 + 586 particles)
+  packingSeed: 1
+  settledVelocity: 0.01
+punch:
+  velocity: 0.25
+  stop: {type: solidFraction, value: 0.8}
+holdTime: 1.0e-3
+unloading: {velocity: 0.25}
+ejection: {velocity: 0.5}

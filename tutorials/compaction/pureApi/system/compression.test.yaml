@@ -1,0 +1,15 @@
+# The -test variant of this tutorial: 200 particles.
+# fraction 0.8 as the seed's Figs. 4.8-4.9, then unloaded and ejected.
+format: 1
+die:
+  source: geometry
+fill:
+  mass: 2.66e-4              # kg: 200 particles (the -test variant)
+  packingSeed: 1
+  settledVelocity: 0.01
+punch:
+  velocity: 0.25
+  stop: {type: solidFraction, value: 0.8}
+holdTime: 1.0e-3
+unloading: {velocity: 0.25}
+ejection: {velocity: 0.5}
