@@ -6,3 +6,6 @@ target_link_libraries(voxeliseVessel PRIVATE tabletsim::geometry)
 
 add_executable(lbmThroughput lbmThroughput.cpp)
 target_link_libraries(lbmThroughput PRIVATE tabletsim::lbm)
+
+add_executable(lbmStability lbmStability.cpp)
+target_link_libraries(lbmStability PRIVATE tabletsim::lbm)
