@@ -76,17 +76,18 @@ int main(int argc, char** argv) {
         }
     }
     const std::vector<double> taus{1e-1, 3e-2, 1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 1e-5};
-    const std::vector<double> machs{0.05, 0.1, 0.17};
+    // Lattice velocities 0.03, 0.06, 0.1 (DESIGN.md §4: 0.05–0.1 in use): Ma = u/c_s.
+    const std::vector<double> machs{0.03 * std::sqrt(3.0), 0.06 * std::sqrt(3.0), 0.1 * std::sqrt(3.0)};
     std::printf("3D Taylor-Green, %d^3 cells, %.0f convective times (n/u0), fp32; S = stable, else the step of "
                 "blow-up / steps\n\n",
                 n, convective);
-    std::printf("%-18s %-6s", "operator", "Ma");
+    std::printf("%-20s %-6s", "operator", "Ma");
     for (double t : taus) std::printf(" %9.0e", t);
     std::printf("   (tau - 1/2)\n");
     for (const auto& [op, les] : std::vector<std::pair<std::string, bool>>{
              {"bgk", false}, {"trt", false}, {"regularized", false}, {"bgk", true}, {"trt", true}, {"regularized", true}})
         for (double ma : machs) {
-            std::printf("%-18s %-6.2f", (op + (les ? "+les(0.1)" : "")).c_str(), ma);
+            std::printf("%-20s %-6.3f", (op + (les ? "+les(0.1)" : "")).c_str(), ma);
             const double u0 = ma / std::sqrt(3.0);
             for (double t : taus) {
                 const long total = long(convective * n / u0), s = survived(op, les, t, u0, n, convective);

@@ -11,6 +11,7 @@
 #include "dissolution/DissolutionSettings.h"
 #include "geometry/UspGeometry.h"
 #include "lbm/FluidSettings.h"
+#include "lbm/StabilityMap.h"
 
 #include <cmath>
 #include <filesystem>
@@ -184,6 +185,16 @@ int main(int argc, char** argv) {
               << (f.doublePrecision ? "fp64" : "fp32") << "\n"
               << "  memory: " << perCell << " bytes per cell" << (concentration ? " (flow + concentration)" : "")
               << " -> " << bytes(perCell * cells) << '\n';
+            // The limit comes from the measured map in etc/, not from a guessed constant.
+            const lbm::StabilityMap map = lbm::readStabilityMap(Dict::read(etcDir() / "stabilityMap.yaml"));
+            const lbm::StabilityVerdict verdict = lbm::judgeStability(map, f, u.tau - 0.5, u.mach);
+            if (verdict.stable) {
+                o << "  stability: inside the measured map (tau - 1/2 >= " << verdict.limit << " for " << f.collision
+                  << (f.les ? " + LES" : "") << " at this Ma; docs/stability.md)\n";
+            } else {
+                o << "  stability: REFUSED\n\n" << c.system("fluid").string() << ": error: " << verdict.message << "\n\n";
+                ++errors;
+            }
         }
         // --- DEM (compactTablet): derived numbers; the step and fill checks compactTablet makes. ---
         if (contents.dem && contents.compression) {

@@ -1,5 +1,5 @@
 tabletsim_library(lbm
-  SOURCES FluidSettings.cpp Kernels.cpp
+  SOURCES FluidSettings.cpp Kernels.cpp StabilityMap.cpp
   DEPENDS tabletsim::core)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(tabletsim_lbm PUBLIC OpenMP::OpenMP_CXX)
