@@ -48,7 +48,7 @@ long survived(const std::string& op, bool les, double tauMinusHalf, double u0, i
                         const float F[3] = {0, 0, 0};
                         c.moments(F);
                         const float m = std::abs(c.u[0]) + std::abs(c.u[1]) + std::abs(c.u[2]);
-                        if (!(m <= worst)) worst = m;  // catches NaN
+                        if (!(m <= worst)) worst = m; // catches NaN
                     }
             if (!(worst < 1.0f)) return s;
         }
@@ -84,8 +84,12 @@ int main(int argc, char** argv) {
     std::printf("%-20s %-6s", "operator", "Ma");
     for (double t : taus) std::printf(" %9.0e", t);
     std::printf("   (tau - 1/2)\n");
-    for (const auto& [op, les] : std::vector<std::pair<std::string, bool>>{
-             {"bgk", false}, {"trt", false}, {"regularized", false}, {"bgk", true}, {"trt", true}, {"regularized", true}})
+    for (const auto& [op, les] : std::vector<std::pair<std::string, bool>>{{"bgk", false},
+                                                                           {"trt", false},
+                                                                           {"regularized", false},
+                                                                           {"bgk", true},
+                                                                           {"trt", true},
+                                                                           {"regularized", true}})
         for (double ma : machs) {
             std::printf("%-20s %-6.3f", (op + (les ? "+les(0.1)" : "")).c_str(), ma);
             const double u0 = ma / std::sqrt(3.0);

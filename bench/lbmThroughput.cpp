@@ -21,7 +21,9 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+double seconds(Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+}
 
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
@@ -91,7 +93,7 @@ Figure measure(const std::string& op, bool les, int n, int steps, int reps, Band
     p.omega = 1.0 / 0.5015;
     p.smagorinsky = les ? 0.14 : 0.0;
     const auto kernel = selectKernel<T>({op, les, false, false});
-    kernel(field, p, {});  // warm-up: page faults, parity
+    kernel(field, p, {}); // warm-up: page faults, parity
     std::vector<double> rates, inPlace, copy;
     for (int r = 0; r < reps; ++r) {
         inPlace.push_back(bw.inPlace());
@@ -111,9 +113,10 @@ int main(int argc, char** argv) {
         if (!std::strcmp(argv[i], "-quick")) {
             quick = true;
         } else if (!std::strcmp(argv[i], "-help") || !std::strcmp(argv[i], "--help")) {
-            std::printf("Usage: lbmThroughput [-quick]\n\nMLUPS of the D3Q19 kernel per operator and precision on 1 and all "
-                        "cores,\nwith the memory bandwidth measured in the same run. -quick: a small box (cache-resident "
-                        "on\nlarge caches, so its fractions are not the bound), finishing in under 30 s.\n");
+            std::printf(
+                "Usage: lbmThroughput [-quick]\n\nMLUPS of the D3Q19 kernel per operator and precision on 1 and all "
+                "cores,\nwith the memory bandwidth measured in the same run. -quick: a small box (cache-resident "
+                "on\nlarge caches, so its fractions are not the bound), finishing in under 30 s.\n");
             return 0;
         } else {
             std::fprintf(stderr, "lbmThroughput: unknown option '%s' (valid: -quick, -help)\n", argv[i]);
@@ -125,12 +128,14 @@ int main(int argc, char** argv) {
     // fp32 box of at least 4× the last-level cache (76 bytes per cell).
     int n = quick ? 64 : int(std::ceil(std::cbrt(4.0 * double(assumed) / 76.0)));
     const int steps = quick ? 10 : 8, reps = quick ? 3 : 5;
-    const std::size_t bwBytes = quick ? std::size_t(256) << 20 : std::max<std::size_t>(4 * assumed, std::size_t(64) << 20);
-    std::printf("last-level cache: %s\n", llc ? (std::to_string(llc >> 20) + " MiB").c_str()
-                                              : "not reported by this system; assuming 256 MiB");
-    std::printf("box %d^3 = %.3g cells (fp32 %.0f MiB, fp64 %.0f MiB); bandwidth array %.0f MiB; %d steps x %d repetitions%s\n",
-                n, double(n) * n * n, 76.0 * n * n * n / 1048576, 152.0 * n * n * n / 1048576, double(bwBytes) / 1048576,
-                steps, reps, quick ? " (-quick: not the bound)" : "");
+    const std::size_t bwBytes =
+        quick ? std::size_t(256) << 20 : std::max<std::size_t>(4 * assumed, std::size_t(64) << 20);
+    std::printf("last-level cache: %s\n",
+                llc ? (std::to_string(llc >> 20) + " MiB").c_str() : "not reported by this system; assuming 256 MiB");
+    std::printf(
+        "box %d^3 = %.3g cells (fp32 %.0f MiB, fp64 %.0f MiB); bandwidth array %.0f MiB; %d steps x %d repetitions%s\n",
+        n, double(n) * n * n, 76.0 * n * n * n / 1048576, 152.0 * n * n * n / 1048576, double(bwBytes) / 1048576, steps,
+        reps, quick ? " (-quick: not the bound)" : "");
     Bandwidth bw(bwBytes);
     const int cores = omp_get_max_threads();
     std::printf("\n%-12s %-5s %-7s %9s %12s %10s %9s %10s\n", "operator", "prec", "threads", "MLUPS", "in-place GB/s",
@@ -141,7 +146,8 @@ int main(int argc, char** argv) {
         for (const bool fp64 : {false, true})
             for (const auto& [op, les] : std::vector<std::pair<std::string, bool>>{
                      {"bgk", false}, {"trt", false}, {"regularized", false}, {"trt", true}}) {
-                const Figure f = fp64 ? measure<double>(op, les, n, steps, reps, bw) : measure<float>(op, les, n, steps, reps, bw);
+                const Figure f =
+                    fp64 ? measure<double>(op, les, n, steps, reps, bw) : measure<float>(op, les, n, steps, reps, bw);
                 const double bytesPerCell = fp64 ? 304.0 : 152.0;
                 const double bound = f.inPlace / bytesPerCell * 1e-6;
                 std::printf("%-12s %-5s %-7d %9.1f %12.1f %10.1f %9.1f %9.1f%%\n", (op + (les ? "+les" : "")).c_str(),

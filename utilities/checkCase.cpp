@@ -192,17 +192,21 @@ int main(int argc, char** argv) {
                 o << "  stability: inside the measured map (tau - 1/2 >= " << verdict.limit << " for " << f.collision
                   << (f.les ? " + LES" : "") << " at this Ma; docs/stability.md)\n";
             } else {
-                o << "  stability: REFUSED\n\n" << c.system("fluid").string() << ": error: " << verdict.message << "\n\n";
+                o << "  stability: REFUSED\n\n"
+                  << c.system("fluid").string() << ": error: " << verdict.message << "\n\n";
                 ++errors;
             }
         }
         // --- DEM (compactTablet): derived numbers; the step and fill checks compactTablet makes. ---
         if (contents.dem && contents.compression) {
             try {
-                const dem::CompactionPlan p = dem::planCompaction(c, *contents.dem, *contents.compression, c.dictionary("compression"));
-                o << "\nCompaction (DEM)\n" << std::setprecision(4) << "  die " << 2e3 * p.dieRadius << " mm x " << p.dieDepth * 1e3
-                  << " mm, " << p.particleCount << " particles, " << p.mass * 1e6 << " mg\n  stiffest contact: " << p.contact.branch
-                  << ", " << p.contact.seconds << " s; DEM step " << p.timeStep << " s\n";
+                const dem::CompactionPlan p =
+                    dem::planCompaction(c, *contents.dem, *contents.compression, c.dictionary("compression"));
+                o << "\nCompaction (DEM)\n"
+                  << std::setprecision(4) << "  die " << 2e3 * p.dieRadius << " mm x " << p.dieDepth * 1e3 << " mm, "
+                  << p.particleCount << " particles, " << p.mass * 1e6
+                  << " mg\n  stiffest contact: " << p.contact.branch << ", " << p.contact.seconds << " s; DEM step "
+                  << p.timeStep << " s\n";
             } catch (const InputError& e) {
                 o << "\nCompaction (DEM): ERROR\n" << e.what() << "\n\n";
                 ++errors;

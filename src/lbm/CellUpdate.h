@@ -25,7 +25,9 @@ struct ScalarOf {
     using type = T;
 };
 template <class T>
-    requires requires(T v) { v[0]; }
+requires requires(T v) {
+    v[0];
+}
 struct ScalarOf<T> {
     using type = std::remove_cvref_t<decltype(std::declval<T>()[0])>;
 };
@@ -46,16 +48,16 @@ template <class T>
 struct Cell {
     using L = D3Q19;
     using S = typename ScalarOf<T>::type;
-    T f[L::q];    // shifted populations, in; post-collision, out
-    T feq[L::q];  // shifted equilibrium at (ρ, u)
+    T f[L::q];   // shifted populations, in; post-collision, out
+    T feq[L::q]; // shifted equilibrium at (ρ, u)
     T rho;
     T u[3];
-    T pi[6];      // Π^neq: xx, yy, zz, xy, xz, yz
+    T pi[6]; // Π^neq: xx, yy, zz, xy, xz, yz
 
     // Moments with the Guo half-force shift of the velocity (Guo et al. 2002).
     inline void moments(const T* force) {
         T r{}, jx{}, jy{}, jz{};
-        #pragma GCC unroll 19
+#pragma GCC unroll 19
         for (int i = 0; i < L::q; ++i) {
             r += f[i];
             jx += S(L::cx[i]) * f[i];
@@ -77,14 +79,14 @@ struct Cell {
     }
 
     inline void equilibria() {
-        #pragma GCC unroll 19
+#pragma GCC unroll 19
         for (int i = 0; i < L::q; ++i) feq[i] = equilibrium(i, rho, u);
     }
 
     inline void stress() {
-        #pragma GCC unroll 19
+#pragma GCC unroll 19
         for (T& p : pi) p = T{};
-        #pragma GCC unroll 19
+#pragma GCC unroll 19
         for (int i = 0; i < L::q; ++i) {
             const T n = f[i] - feq[i];
             const S cx = S(L::cx[i]), cy = S(L::cy[i]), cz = S(L::cz[i]);

@@ -27,7 +27,8 @@ constexpr bool checkD3Q19() {
         xx += D3Q19::w[i] * D3Q19::cx[i] * D3Q19::cx[i];
         xy += D3Q19::w[i] * D3Q19::cx[i] * D3Q19::cy[i];
         const int o = D3Q19::opposite(i);
-        if (D3Q19::cx[o] != -D3Q19::cx[i] || D3Q19::cy[o] != -D3Q19::cy[i] || D3Q19::cz[o] != -D3Q19::cz[i]) return false;
+        if (D3Q19::cx[o] != -D3Q19::cx[i] || D3Q19::cy[o] != -D3Q19::cy[i] || D3Q19::cz[o] != -D3Q19::cz[i])
+            return false;
     }
     return sum > 1 - 1e-15 && sum < 1 + 1e-15 && xx > D3Q19::cs2 - 1e-15 && xx < D3Q19::cs2 + 1e-15 && xy == 0;
 }

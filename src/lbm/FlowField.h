@@ -22,7 +22,9 @@ public:
 
     const std::array<int, 3>& size() const { return n_; }
     std::size_t cells() const { return cells_; }
-    std::size_t index(int x, int y, int z) const { return std::size_t(x) + std::size_t(n_[0]) * (std::size_t(y) + std::size_t(n_[1]) * z); }
+    std::size_t index(int x, int y, int z) const {
+        return std::size_t(x) + std::size_t(n_[0]) * (std::size_t(y) + std::size_t(n_[1]) * z);
+    }
     int wrap(int v, int axis) const { return v < 0 ? v + n_[axis] : (v >= n_[axis] ? v - n_[axis] : v); }
 
     T* slot(int i) { return f_.data() + std::size_t(i) * cells_; }

@@ -12,7 +12,7 @@ template <class T>
 using KernelFunction = void (*)(FlowField<T>&, const KernelParameters&, const SolidField&);
 
 struct KernelChoice {
-    std::string collision;  // a name from collisionModels()
+    std::string collision; // a name from collisionModels()
     bool les = false;
     bool psm = false;
     bool forced = false;

@@ -8,8 +8,7 @@ namespace {
 
 std::map<std::string, std::vector<double>> readRows(const Dict& d, std::size_t count) {
     std::map<std::string, std::vector<double>> rows;
-    for (const auto& op : collisionModels())
-        rows[op] = d.numbers(op, Range{0.0, 1.0, true, false}, count, count);
+    for (const auto& op : collisionModels()) rows[op] = d.numbers(op, Range{0.0, 1.0, true, false}, count, count);
     return rows;
 }
 
@@ -41,8 +40,8 @@ StabilityVerdict judgeStability(const StabilityMap& map, const FluidSettings& f,
     while (column < map.mach.size() && map.mach[column] * (1 + 1e-4) < mach) ++column;
     if (column == map.mach.size()) {
         v.stable = false;
-        v.message = "Ma = " + sci(mach) + " is above the highest measured Mach number " + sci(map.mach.back()) +
-                    " (" + map.source + "): lower latticeTipVelocity in system/fluid.yaml";
+        v.message = "Ma = " + sci(mach) + " is above the highest measured Mach number " + sci(map.mach.back()) + " (" +
+                    map.source + "): lower latticeTipVelocity in system/fluid.yaml";
         return v;
     }
     const bool les = f.les && f.smagorinskyConstant >= map.lesSmagorinsky;
@@ -55,7 +54,8 @@ StabilityVerdict judgeStability(const StabilityMap& map, const FluidSettings& f,
         if (tauMinusHalf >= row[column]) alternatives += (alternatives.empty() ? "" : " or ") + op;
     bool lesHelps = false;
     for (const auto& [op, row] : map.les) lesHelps |= tauMinusHalf >= row[column];
-    v.message = "collision " + f.collision + (f.les ? " with Smagorinsky " + sci(f.smagorinskyConstant) : " without LES") +
+    v.message = "collision " + f.collision +
+                (f.les ? " with Smagorinsky " + sci(f.smagorinskyConstant) : " without LES") +
                 " at tau - 1/2 = " + sci(tauMinusHalf) + " and Ma = " + sci(mach) +
                 " is outside the measured stable region (needs tau - 1/2 >= " + sci(v.limit) + "; " + map.source +
                 "). Change system/fluid.yaml: ";

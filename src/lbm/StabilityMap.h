@@ -12,23 +12,22 @@
 namespace tabletsim::lbm {
 
 struct StabilityMap {
-    std::string source;                                 // how it was measured
-    std::vector<double> mach;                           // measured Mach numbers, ascending
-    std::map<std::string, std::vector<double>> plain;   // operator → smallest stable τ₀ − ½ per Mach
-    double lesSmagorinsky = 0;                          // C_s the LES rows were measured with
-    std::map<std::string, std::vector<double>> les;     // with Smagorinsky ≥ lesSmagorinsky
+    std::string source;                               // how it was measured
+    std::vector<double> mach;                         // measured Mach numbers, ascending
+    std::map<std::string, std::vector<double>> plain; // operator → smallest stable τ₀ − ½ per Mach
+    double lesSmagorinsky = 0;                        // C_s the LES rows were measured with
+    std::map<std::string, std::vector<double>> les;   // with Smagorinsky ≥ lesSmagorinsky
 };
 
 StabilityMap readStabilityMap(const Dict& map);
 
 struct StabilityVerdict {
     bool stable = true;
-    double limit = 0;     // smallest stable τ₀ − ½ at this Mach number (0 when unmeasured)
-    std::string message;  // why not, and which parameter to change
+    double limit = 0;    // smallest stable τ₀ − ½ at this Mach number (0 when unmeasured)
+    std::string message; // why not, and which parameter to change
 };
 
 // The verdict for a run at τ₀ − ½ and Ma with the settings' operator and LES.
-StabilityVerdict judgeStability(const StabilityMap& map, const FluidSettings& fluid, double tauMinusHalf,
-                                double mach);
+StabilityVerdict judgeStability(const StabilityMap& map, const FluidSettings& fluid, double tauMinusHalf, double mach);
 
 } // namespace tabletsim::lbm

@@ -7,8 +7,8 @@
 #include "CellUpdate.h"
 #include "FlowField.h"
 
-#include <cstdint>
 #include <array>
+#include <cstdint>
 #include <cstring>
 #include <type_traits>
 #include <vector>
@@ -18,8 +18,8 @@ namespace tabletsim::lbm {
 // Solid volume fraction ε ∈ [0, 1] per cell and the solid's velocity (lattice units), for the
 // partially saturated cells method (Noble & Torczynski 1998).
 struct SolidField {
-    const float* fraction = nullptr;                         // ε per cell
-    const float* velocity[3] = {nullptr, nullptr, nullptr};  // per component and cell; null: at rest
+    const float* fraction = nullptr;                        // ε per cell
+    const float* velocity[3] = {nullptr, nullptr, nullptr}; // per component and cell; null: at rest
     // 1 for a cell inside a solid (it and its 18 neighbours wholly covered): see updateCell.
     // Null: none (fine for resting walls; a moving solid needs it, markSolidInterior makes it).
     const float* interior = nullptr;
@@ -152,7 +152,7 @@ inline void interior(const Row<T> r, int first, int last, const T* F, T omega0, 
 #pragma GCC unroll 19
         for (int i = 0; i < q; ++i) storeTo(r.dst[i] + x, c.f[i]);
     }
-    for (; x < last; ++x) {  // the rest of the row, one cell at a time
+    for (; x < last; ++x) { // the rest of the row, one cell at a time
         Cell<T> c;
         for (int i = 0; i < q; ++i) c.f[i] = r.src[i][x];
         T us[3] = {0, 0, 0};

@@ -59,7 +59,7 @@ TEST_P(TaylorGreen, SecondOrderInDiffusiveScaling) {
                 e64, order1, order2);
     EXPECT_GE(order1, 1.9);
     EXPECT_GE(order2, 1.9);
-    EXPECT_LT(e64, 2e-3);  // u0 = 0.01 at N = 64: the error is O(Ma²) as well as O(dx²)
+    EXPECT_LT(e64, 2e-3); // u0 = 0.01 at N = 64: the error is O(Ma²) as well as O(dx²)
 }
 
 INSTANTIATE_TEST_SUITE_P(Operators, TaylorGreen, ::testing::Values("bgk", "trt", "regularized"));
@@ -122,7 +122,7 @@ TEST(Mass, ConservedOverAThousandStepsWithSolids) {
         for (int y = 0; y < N; ++y)
             for (int x = 0; x < N; ++x) {
                 const double r = std::hypot(x - 7.5, y - 8.2, z - 8.7);
-                B[x + N * (y + N * z)] = float(std::clamp(4.0 - r, 0.0, 1.0));  // a sphere with a graded edge
+                B[x + N * (y + N * z)] = float(std::clamp(4.0 - r, 0.0, 1.0)); // a sphere with a graded edge
             }
     std::mt19937 rng(42);
     std::uniform_real_distribution<double> du(-0.02, 0.02);

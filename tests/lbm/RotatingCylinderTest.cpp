@@ -25,7 +25,7 @@ double insideCircle(int x, int y, double cx, double cy, double R) {
 TEST(RotatingCylinder, CouetteProfileWithinTwoPercentAt40CellsAcrossTheGap) {
     const double Ri = 20.3, Ro = 60.3, tipSpeed = 0.05, omega = tipSpeed / Ri, tau = 1.0;
     const int n = int(2 * Ro) + 4;
-    const double c = 0.5 * n;  // axis at the box centre
+    const double c = 0.5 * n; // axis at the box centre
     FlowField<double> field({n, n, 1});
     const std::size_t cells = field.cells();
     std::vector<float> eps(cells), ux(cells), uy(cells), uz(cells, 0.0f);
@@ -56,17 +56,17 @@ TEST(RotatingCylinder, CouetteProfileWithinTwoPercentAt40CellsAcrossTheGap) {
     solid.interior = interior.data();
     const auto kernel = selectKernel<double>({"trt", false, true, false});
     const double nu = (tau - 0.5) / 3.0, gap = Ro - Ri;
-    const long steps = long(gap * gap / nu);  // one diffusion time across the gap
+    const long steps = long(gap * gap / nu); // one diffusion time across the gap
     for (long s = 0; s < steps; ++s) kernel(field, p, solid);
     double worst = 0;
     for (int y = 0; y < n; ++y)
         for (int x = 0; x < n; ++x) {
-            if (eps[field.index(x, y, 0)] > 0) continue;  // fluid cells only
+            if (eps[field.index(x, y, 0)] > 0) continue; // fluid cells only
             const double X = x + 0.5 - c, Y = y + 0.5 - c, r = std::hypot(X, Y);
             const State s = read(field, x, y, 0);
             const double uTheta = (-s.u[0] * Y + s.u[1] * X) / r;
             const double error = std::abs(uTheta - exact(r)) / tipSpeed;
-            worst = std::isnan(error) ? INFINITY : std::max(worst, error);  // a NaN must fail
+            worst = std::isnan(error) ? INFINITY : std::max(worst, error); // a NaN must fail
         }
     std::printf("rotating inner cylinder, gap %.0f cells, tau %.2f, %ld steps: max |u_theta - exact| / (omega R_i) = "
                 "%.3e\n",

@@ -25,7 +25,7 @@ double vesselMassDrift(const std::vector<float>& eps, const LatticeBox& box, con
         return State{1.0 + 0.001 * std::sin(0.3 * z), {-0.002 * cy * s, 0.002 * cx * s, 0.0}};
     });
     KernelParameters p;
-    p.omega = 1.0 / 0.5015;  // USP conditions: τ − ½ ≈ 1.5e-3 (DESIGN.md §4)
+    p.omega = 1.0 / 0.5015; // USP conditions: τ − ½ ≈ 1.5e-3 (DESIGN.md §4)
     p.smagorinsky = 0.14;
     const auto kernel = selectKernel<T>({op, true, true, false});
     SolidField solid;
@@ -38,16 +38,16 @@ double vesselMassDrift(const std::vector<float>& eps, const LatticeBox& box, con
 } // namespace
 
 TEST(VesselMass, ClosedStaticVesselConservesMass) {
-    UspDimensions dims;  // nominal USP <711> vessel
+    UspDimensions dims; // nominal USP <711> vessel
     const TriangleMesh vessel = vesselMesh(dims);
-    const double dx = 4e-3;  // 4 mm cells keep the test short; the path is the same
+    const double dx = 4e-3; // 4 mm cells keep the test short; the path is the same
     LatticeBox box;
     box.dx = dx;
     box.n = {int(std::ceil(dims.vesselDiameter / dx)) + 2, int(std::ceil(dims.vesselDiameter / dx)) + 2,
              int(std::ceil(dims.vesselHeight / dx)) + 2};
     box.origin = {-0.5 * box.n[0] * dx, -0.5 * box.n[1] * dx, -dx};
     std::vector<float> eps = insideFraction(vessel, box);
-    for (float& e : eps) e = 1.0f - e;  // solid = outside the liquid space
+    for (float& e : eps) e = 1.0f - e; // solid = outside the liquid space
     for (const char* op : {"trt", "regularized"}) {
         const double d64 = vesselMassDrift<double>(eps, box, op);
         const double d32 = vesselMassDrift<float>(eps, box, op);

@@ -11,7 +11,7 @@ struct Bgk {
     template <class T>
     static inline void collide(Cell<T>& c, T omega, T /*magic*/, const T* F, bool forced) {
         using S = typename Cell<T>::S;
-        #pragma GCC unroll 19
+#pragma GCC unroll 19
         for (int i = 0; i < D3Q19::q; ++i) {
             T post = c.f[i] - omega * (c.f[i] - c.feq[i]);
             if (forced) {

@@ -16,7 +16,7 @@ struct Regularized {
         using S = typename Cell<T>::S;
         const T* p = c.pi;
         const T trace = (p[0] + p[1] + p[2]) / S(3);
-        #pragma GCC unroll 19
+#pragma GCC unroll 19
         for (int i = 0; i < D3Q19::q; ++i) {
             const S cx = S(D3Q19::cx[i]), cy = S(D3Q19::cy[i]), cz = S(D3Q19::cz[i]);
             // Q_i:Π = c_α c_β Π_αβ − c_s² tr Π

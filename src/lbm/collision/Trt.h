@@ -14,7 +14,7 @@ struct Trt {
         using S = typename Cell<T>::S;
         const T omegaMinus = S(1) / (magic / (S(1) / omega - S(0.5)) + S(0.5));
         T post[D3Q19::q];
-        #pragma GCC unroll 19
+#pragma GCC unroll 19
         for (int i = 0; i < D3Q19::q; ++i) {
             const int o = D3Q19::opposite(i);
             const T plus = S(0.5) * (c.f[i] + c.f[o]), minus = S(0.5) * (c.f[i] - c.f[o]);
@@ -26,7 +26,7 @@ struct Trt {
                 post[i] += (S(1) - S(0.5) * omega) * even + (S(1) - S(0.5) * omegaMinus) * odd;
             }
         }
-        #pragma GCC unroll 19
+#pragma GCC unroll 19
         for (int i = 0; i < D3Q19::q; ++i) c.f[i] = post[i];
     }
 };
