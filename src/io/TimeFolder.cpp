@@ -3,6 +3,7 @@
 #include "Checksum.h"
 #include "core/Error.h"
 #include "core/Fault.h"
+#include "core/NumberText.h"
 #include "core/TimeName.h"
 #include "tabletsim/BuildInfo.h"
 #include "tabletsim/GitRevision.h"
@@ -22,12 +23,6 @@ std::string nowUtc() {
     const std::time_t now = std::time(nullptr);
     char buf[32];
     std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-    return buf;
-}
-
-std::string exact(double v) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
     return buf;
 }
 
@@ -67,10 +62,10 @@ fs::path TimeFolderWriter::commit(TimeInfo info) {
     YAML::Emitter y;
     y << YAML::BeginMap;
     y << YAML::Key << "format" << YAML::Value << 1;
-    y << YAML::Key << "time" << YAML::Value << exact(info.time);
+    y << YAML::Key << "time" << YAML::Value << exactText(info.time);
     y << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << name_;
     y << YAML::Key << "step" << YAML::Value << info.step;
-    y << YAML::Key << "dt" << YAML::Value << exact(info.dt);
+    y << YAML::Key << "dt" << YAML::Value << exactText(info.dt);
     y << YAML::Key << "application" << YAML::Value << info.application;
     y << YAML::Key << "input" << YAML::Value << (info.input.empty() ? "none" : info.input);
     y << YAML::Key << "version" << YAML::Value << info.version;

@@ -1,6 +1,5 @@
+# D3Q19 flow: kernel, collision operators, settings, stability map.
 tabletsim_library(lbm
   SOURCES FluidSettings.cpp Kernels.cpp StabilityMap.cpp
-  DEPENDS tabletsim::core)
-if(OpenMP_CXX_FOUND)
-  target_link_libraries(tabletsim_lbm PUBLIC OpenMP::OpenMP_CXX)
-endif()
+  DEPENDS tabletsim::core
+  OPENMP)
