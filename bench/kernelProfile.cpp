@@ -33,8 +33,10 @@ double wallSeconds() {
 }
 
 // noSolid: the PSM kernel on ε = 0 everywhere, what the fluid of a vessel pays for the PSM path.
+// circle: only the cells of the cylinder inscribed in the x–y square are updated (live row
+// spans, as in the vessel), rates per updated cell.
 template <class T>
-void profile(const KernelChoice& choice, std::array<int, 3> n, int steps, bool noSolid = false) {
+void profile(const KernelChoice& choice, std::array<int, 3> n, int steps, bool noSolid = false, bool circle = false) {
     FlowField<T> field(n);
     T f[D3Q19::q];
     std::vector<float> eps(field.cells()), vel(field.cells());
@@ -52,6 +54,25 @@ void profile(const KernelChoice& choice, std::array<int, 3> n, int steps, bool n
     p.omega = 1.0 / 0.5015;
     p.smagorinsky = choice.les ? 0.14 : 0.0;
     if (choice.forced) p.force[0] = 1e-6;
+    std::vector<RowSpan> rows;
+    double live = double(field.cells());
+    if (circle) {
+        rows.resize(std::size_t(n[1]) * n[2]);
+        live = 0;
+        const double c = 0.5 * n[0], r2 = 0.25 * n[0] * n[0];
+        for (int z = 0; z < n[2]; ++z)
+            for (int y = 0; y < n[1]; ++y) {
+                const double dy = y + 0.5 - 0.5 * n[1], h = r2 - dy * dy;
+                RowSpan& s = rows[std::size_t(y) + std::size_t(n[1]) * z];
+                if (h > 0) {
+                    const int a = liveRowAlignment;
+                    s.begin = std::max(0, int(std::floor((c - std::sqrt(h)) / a)) * a);
+                    s.end = std::min(n[0], int(std::ceil((c + std::sqrt(h)) / a)) * a);
+                }
+                live += s.end - s.begin;
+            }
+        p.rows = rows.data();
+    }
     SolidField solid;
     if (choice.psm) {
         solid.fraction = eps.data();
@@ -68,9 +89,9 @@ void profile(const KernelChoice& choice, std::array<int, 3> n, int steps, bool n
         cpu[parity] += threadSeconds() - c0;
         wall[parity] += wallSeconds() - w0;
     }
-    const double cells = double(field.cells()) * steps / 2 * 1e-6;
+    const double cells = live * steps / 2 * 1e-6;
     std::string name = choice.collision + (choice.les ? "+les" : "") + (choice.psm ? " psm" : "") +
-                       (choice.forced ? "+F" : "") + (noSolid ? " eps=0" : "");
+                       (choice.forced ? "+F" : "") + (noSolid ? " eps=0" : "") + (circle ? " circle" : "");
     std::printf("%-20s %-5s %10.1f %10.1f %10.1f %10.1f\n", name.c_str(), sizeof(T) == 4 ? "fp32" : "fp64",
                 cells / cpu[0], cells / cpu[1], 2 * cells / (cpu[0] + cpu[1]), 2 * cells / (wall[0] + wall[1]));
     std::fflush(stdout);
@@ -101,6 +122,7 @@ int main(int argc, char** argv) {
         for (const auto& c : choices) fp64 ? profile<double>(c, n, steps) : profile<float>(c, n, steps);
         const KernelChoice psm{"trt", true, true, false};
         fp64 ? profile<double>(psm, n, steps, true) : profile<float>(psm, n, steps, true);
+        fp64 ? profile<double>(psm, n, steps, true, true) : profile<float>(psm, n, steps, true, true);
     }
     return 0;
 }

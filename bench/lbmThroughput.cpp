@@ -186,19 +186,22 @@ VesselFigure measureVessel(double cells, int steps, int reps, Bandwidth& bw) {
 
 int main(int argc, char** argv) {
     MPI_Init(&argc, &argv);
-    bool quick = false;
+    bool quick = false, vesselOnly = false;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "-quick")) {
             quick = true;
+        } else if (!std::strcmp(argv[i], "-vessel")) {
+            vesselOnly = true;
         } else if (!std::strcmp(argv[i], "-help") || !std::strcmp(argv[i], "--help")) {
             std::printf(
-                "Usage: lbmThroughput [-quick]\n\nMLUPS of the D3Q19 kernel per operator and precision on 1 and all "
+                "Usage: lbmThroughput [-quick] [-vessel]\n\nMLUPS of the D3Q19 kernel per operator and precision on 1 and all "
                 "cores,\nwith the memory bandwidth measured in the same run. -quick: a small box (cache-resident "
-                "on\nlarge caches, so its fractions are not the bound), finishing in under 30 s.\n");
+                "on\nlarge caches, so its fractions are not the bound), finishing in under 30 s. -vessel: the "
+                "vessel\nand its box only (the paddle overhead; nothing stored for checkCase).\n");
             MPI_Finalize();
             return 0;
         } else {
-            std::fprintf(stderr, "lbmThroughput: unknown option '%s' (valid: -quick, -help)\n", argv[i]);
+            std::fprintf(stderr, "lbmThroughput: unknown option '%s' (valid: -quick, -vessel, -help)\n", argv[i]);
             MPI_Finalize();
             return 1;
         }
@@ -223,6 +226,7 @@ int main(int argc, char** argv) {
     double result = 0, resultFraction = 0;
     flow::Throughput stored; // all cores, for checkCase's estimates
     for (int threads : {1, cores}) {
+        if (vesselOnly) break;
         omp_set_num_threads(threads);
         for (const bool fp64 : {false, true})
             for (const auto& [op, les] : std::vector<std::pair<std::string, bool>>{
@@ -265,8 +269,8 @@ int main(int argc, char** argv) {
         }
         if (cores == 1) break;
     }
-    if (quick) {
-        std::printf("\n-quick: not stored for checkCase (a full run stores its figures)\n");
+    if (quick || vesselOnly) {
+        std::printf("\n%s: not stored for checkCase (a full run stores its figures)\n", quick ? "-quick" : "-vessel");
     } else {
         const std::time_t now = std::time(nullptr);
         char date[32];
@@ -275,7 +279,10 @@ int main(int argc, char** argv) {
         flow::writeThroughput(flow::measuredThroughputFile(), stored, flow::cpuModel(), cores);
         std::printf("\nstored for checkCase's run-time estimates: %s\n", flow::measuredThroughputFile().c_str());
     }
-    std::printf("RESULT mlups=%.1f bandwidth_fraction=%.3f paddle_overhead=%.3f\n", result, resultFraction, overhead);
+    if (vesselOnly)
+        std::printf("RESULT paddle_overhead=%.3f\n", overhead);
+    else
+        std::printf("RESULT mlups=%.1f bandwidth_fraction=%.3f paddle_overhead=%.3f\n", result, resultFraction, overhead);
     MPI_Finalize();
     return 0;
 }

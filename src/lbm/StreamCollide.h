@@ -207,7 +207,9 @@ template <class V>
     }
 }
 
-// One cell (V = T) or one set of lanes (V = Lanes<T>::type) through the whole update.
+// One cell (V = T) or one set of lanes (V = Lanes<T>::type) through the whole update. Psm: some
+// lane has solid (ε > 0); lane sets wholly in the fluid take Psm = false, the same numbers bit for
+// bit (B = 0 adds nothing) without the solid term's arithmetic (solidLanes decides).
 template <class V, class T, class Op, bool Les, bool Psm, bool Forced>
 [[gnu::always_inline]] inline void updateCell(Cell<V>& c, const StepConstants<T>& k, V epsilon, const V* us, V interior = V{}) {
     using P = D3Q19Pairs;
@@ -240,9 +242,7 @@ template <class V, class T, class Op, bool Les, bool Psm, bool Forced>
         }
     }
     if constexpr (Forced) c.forcing(Fc);
-    // Lane sets wholly in the fluid (most of a vessel) skip the solid term: with B = 0 it adds
-    // nothing, so the result is the same bit for bit.
-    if (Psm && anyLane(epsilon)) {
+    if constexpr (Psm) {
         // Ω^S_i = [f_{-i} − f^eq_{-i}(ρ, u)] − [f_i − f^eq_i(ρ, u_s)]: the non-equilibrium
         // bounce-back that moves the fluid in the cell with the solid.
         // Inside a solid nothing relaxes the bounced non-equilibrium part, and a moving solid
@@ -293,13 +293,12 @@ struct Row {
     T spinY; // −ω (y + ½ − axis y): the turning solid's u_x in this row
 };
 
-// ε, the interior flag and the solid velocity of the lanes at r.eps + x … (V = T: one cell),
+// The interior flag and the solid velocity of the lanes at r.flags + x … (V = T: one cell),
 // whose cells' x coordinates are xs: the velocity stored, or the spin's where a cell is flagged
 // turning. False: no solid velocity in this row (at rest).
 template <class V, class T>
-[[gnu::always_inline]] inline bool solidLanes(const Row<T>& r, int x, const V& xs, const StepConstants<T>& k, V& eps,
+[[gnu::always_inline]] inline bool solidLanes(const Row<T>& r, int x, const V& xs, const StepConstants<T>& k,
                                               V& inside, V us[3]) {
-    eps = fromFloats<V, T>(r.eps + x);
     inside = V{};
     V turning{};
     if (r.flags) {
@@ -315,6 +314,24 @@ template <class V, class T>
     us[1] = turning * (k.spinOmega * ((xs + T(0.5)) - k.spinAxis[0]));
     us[2] = V{};
     return true;
+}
+
+// The update of the lanes at r.eps + x … (cells' x coordinates xs): with the solid term where
+// any lane has solid, else the fluid's (most of a vessel: measured, the solid term's set-up on
+// fluid lanes cost the PSM kernel a fifth of its rate, docs/performance.md).
+template <class V, class T, class Op, bool Les, bool Psm, bool Forced>
+[[gnu::always_inline]] inline void updateLanes(Cell<V>& c, const Row<T>& r, int x, const V& xs,
+                                               const StepConstants<T>& k) {
+    if constexpr (Psm) {
+        const V eps = fromFloats<V, T>(r.eps + x);
+        if (anyLane(eps)) {
+            V inside, us[3];
+            const bool moving = solidLanes<V, T>(r, x, xs, k, inside, us);
+            updateCell<V, T, Op, Les, true, Forced>(c, k, eps, moving ? us : nullptr, inside);
+            return;
+        }
+    }
+    updateCell<V, T, Op, Les, false, Forced>(c, k, V{}, nullptr);
 }
 
 // 0, 1, … W − 1 on the lanes (0 for one cell).
@@ -371,10 +388,7 @@ template <class T, class Op, bool Les, bool Psm, bool Forced, bool Wrap = false>
             }
         });
     }
-    V eps{}, us[3], inside{};
-    bool moving = false;
-    if constexpr (Psm) moving = solidLanes<V, T>(r, x, laneIndex<V, T>() + T(x), k, eps, inside, us);
-    updateCell<V, T, Op, Les, Psm, Forced>(c, k, eps, moving ? us : nullptr, inside);
+    updateLanes<V, T, Op, Les, Psm, Forced>(c, r, x, laneIndex<V, T>() + T(x), k);
     if constexpr (Wrap) {
         unrolled<q>([&](auto ic) __attribute__((always_inline)) {
             constexpr int i = decltype(ic)::value;
@@ -429,16 +443,13 @@ template <class T, class Op, bool Les, bool Psm, bool Forced>
     }
     Cell<V> c;
     for (int i = 0; i < q; ++i) c.f[i] = load<V>(buffer[i]);
-    V epsLanes{}, us[3], inside{};
-    bool moving = false;
+    Row<T> g = r; // the solid data of the gathered cells
     if constexpr (Psm) {
-        Row<T> g = r; // the solid data of the gathered cells
         g.eps = eps;
         for (int a = 0; a < 3; ++a) g.vel[a] = r.vel[a] ? vel[a] : nullptr;
         g.flags = r.flags ? flags : nullptr;
-        moving = solidLanes<V, T>(g, 0, load<V>(xt), k, epsLanes, inside, us);
     }
-    updateCell<V, T, Op, Les, Psm, Forced>(c, k, epsLanes, moving ? us : nullptr, inside);
+    updateLanes<V, T, Op, Les, Psm, Forced>(c, g, 0, load<V>(xt), k);
     for (int i = 0; i < q; ++i) storeTo(buffer[i], c.f[i]);
     for (int l = 0; l < count; ++l) {
         const int x = xs[l];
