@@ -119,7 +119,7 @@ Figure measure(const std::string& op, bool les, int n, int steps, int reps, Band
 // annulus, torque, kernel, halo, free-slip surface), fp32 TRT + LES, at the dx that gives about
 // `cells` cells; and a periodic box of the same cells without solids, for the paddle overhead.
 struct VesselFigure {
-    double mlups, fluidMlups, boxMlups, inPlace, cells, annulus;
+    double mlups, fluidMlups, boxMlups, overhead, inPlace, cells, annulus;
     std::array<int, 3> n;
 };
 
@@ -149,7 +149,7 @@ VesselFigure measureVessel(double cells, int steps, int reps, Bandwidth& bw) {
     out.n = s.lattice.box.n;
     out.cells = double(s.lattice.box.cells());
     const double liquid = s.dims.fillVolume / (dx * dx * dx);
-    std::vector<double> rates, boxRates, inPlace;
+    std::vector<double> rates, boxRates, overheads, inPlace;
     // The vessel and the box step in turns within each repetition, so that both see the same
     // machine (a shared host's bandwidth drifts between repetitions).
     auto vessel = flow::makeVesselFlow(s, MPI_COMM_WORLD);
@@ -174,10 +174,14 @@ VesselFigure measureVessel(double cells, int steps, int reps, Bandwidth& bw) {
         t0 = Clock::now();
         for (int k = 0; k < steps; ++k) kernel(box, p, {});
         boxRates.push_back(out.cells * steps / seconds(t0, Clock::now()) * 1e-6);
+        overheads.push_back(boxRates.back() / rates.back() - 1);
     }
     out.mlups = median(rates);
     out.fluidMlups = out.mlups * liquid / out.cells;
     out.boxMlups = median(boxRates);
+    // Of each repetition's pair (stepped back to back): the machine's drift between repetitions
+    // cancels, which the ratio of the two medians does not do.
+    out.overhead = median(overheads);
     out.inPlace = median(inPlace);
     return out;
 }
@@ -249,7 +253,8 @@ int main(int argc, char** argv) {
     }
     // The vessel: the same number of cells as the box above.
     std::printf("\nUSP vessel, 50 rpm, paddle turning, fp32 trt+les, about %d^3 cells (MLUPS over the bounding box;\n"
-                "fluid: over the liquid's cells; box: a periodic box of the same cells, no solids)\n",
+                "fluid: over the liquid's cells; box: a periodic box of the same cells, no solids; overhead: the median\n"
+                "over repetitions of box / vessel rate - 1, each pair stepped back to back)\n",
                 n);
     std::printf("%-7s %14s %9s %11s %11s %9s %10s %9s\n", "threads", "cells", "MLUPS", "fluid MLUPS", "box MLUPS",
                 "overhead", "annulus", "fraction");
@@ -261,10 +266,10 @@ int main(int argc, char** argv) {
         char box[64];
         std::snprintf(box, sizeof box, "%dx%dx%d", v.n[0], v.n[1], v.n[2]);
         std::printf("%-7d %14s %9.1f %11.1f %11.1f %8.1f%% %10.0f %8.1f%%\n", threads, box, v.mlups, v.fluidMlups,
-                    v.boxMlups, 100 * (v.boxMlups / v.mlups - 1), v.annulus, 100 * v.mlups / bound);
+                    v.boxMlups, 100 * v.overhead, v.annulus, 100 * v.mlups / bound);
         std::fflush(stdout);
         if (threads == cores) {
-            overhead = v.boxMlups / v.mlups - 1;
+            overhead = v.overhead;
             stored.vesselMlups = v.mlups;
         }
         if (cores == 1) break;

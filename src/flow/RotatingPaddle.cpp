@@ -35,6 +35,23 @@ std::vector<float> boxSum(const std::vector<float>& in, std::array<int, 3> n, in
     return r;
 }
 
+// Along one axis: v[i] stays 1 only where v is 1 over [i − w, i + w] (outside the array: 0).
+void erode(std::vector<char>& v, std::array<int, 3> n, int axis, int w) {
+    const std::size_t stride = axis == 0 ? 1 : (axis == 1 ? std::size_t(n[0]) : std::size_t(n[0]) * n[1]);
+    const int len = n[axis];
+    std::vector<int> run(std::size_t(len) + 1);
+    for (std::size_t start = 0; start < v.size(); ++start) {
+        // Lines along `axis` start where that coordinate is 0.
+        if ((start / stride) % std::size_t(len) != 0) continue;
+        run[0] = 0; // run[i]: ones among the line's first i values
+        for (int i = 0; i < len; ++i) run[std::size_t(i) + 1] = run[std::size_t(i)] + v[start + std::size_t(i) * stride];
+        for (int i = 0; i < len; ++i) {
+            const int lo = i - w, hi = i + w + 1;
+            v[start + std::size_t(i) * stride] = lo >= 0 && hi <= len && run[std::size_t(hi)] - run[std::size_t(lo)] == hi - lo;
+        }
+    }
+}
+
 } // namespace
 
 RotatingPaddle::RotatingPaddle(const TriangleMesh& paddle, const UspDimensions& dims, const LatticeBox& box)
@@ -51,14 +68,20 @@ RotatingPaddle::RotatingPaddle(const TriangleMesh& paddle, const UspDimensions& 
                   std::min(cellOf(zHigh, 2) + 1, box.n[2])};
     std::vector<char> inAnnulus(box.cells(), 0);
     for (int z = annulusLo_[2]; z < annulusHi_[2]; ++z)
-        for (int y = annulusLo_[1]; y < annulusHi_[1]; ++y)
+        for (int y = annulusLo_[1]; y < annulusHi_[1]; ++y) {
+            const double cy = box.origin[1] + (y + 0.5) * dx;
+            AnnulusRow row{annulus_.size(), 0, 0, float(cy), float(box.origin[2] + (z + 0.5) * dx)};
             for (int x = annulusLo_[0]; x < annulusHi_[0]; ++x) {
-                const double cx = box.origin[0] + (x + 0.5) * dx, cy = box.origin[1] + (y + 0.5) * dx;
+                const double cx = box.origin[0] + (x + 0.5) * dx;
                 if (std::hypot(cx, cy) > reach + 0.5 * dx) continue;
+                if (row.count == 0) row.x0 = x;
+                ++row.count; // a disc meets a row in one run of cells
                 annulus_.push_back(box.index(x, y, z));
-                annulusCentre_.push_back({float(cx), float(cy), float(box.origin[2] + (z + 0.5) * dx)});
                 inAnnulus[annulus_.back()] = 1;
             }
+            if (row.count > 0) rows_.push_back(row);
+        }
+    candidates_.resize(rows_.size());
     // The annulus's neighbours outside it (periodic as the kernel's box).
     std::vector<char> rim(box.cells(), 0);
     for (const std::size_t c : annulus_) {
@@ -96,6 +119,15 @@ RotatingPaddle::RotatingPaddle(const TriangleMesh& paddle, const UspDimensions& 
     const auto sy = boxSum(sx, n1, 1, refine, n2);
     table_ = boxSum(sy, n2, 2, refine, n3);
     tableNodes_ = n3;
+    // Deep nodes: wholly covered (ε = 1 exactly) over a window holding every node that the
+    // trilinear lookups of a cell centred in the node's fine cell and of its 18 neighbours use:
+    // in the paddle's frame a neighbour lies up to √2 dx away across z and dx along it, plus a
+    // node for the interpolation and one for the centre's place in the fine cell.
+    const int across = int(std::ceil(std::sqrt(2.0) * refine)) + 2, along = refine + 2;
+    std::vector<char> ones(table_.size());
+    for (std::size_t k = 0; k < table_.size(); ++k) ones[k] = table_[k] == 1.0f;
+    for (int a = 0; a < 3; ++a) erode(ones, tableNodes_, a, a == 2 ? along : across);
+    deep_.assign(ones.begin(), ones.end());
     tableOrigin_ = fine.origin; // node (i, j, k) at origin + (i, j, k) h: the fine cells' corners
     stripWidth_ = (tableNodes_[1] - 1) * h_;   // the table's extent across the blade
 }
@@ -125,6 +157,33 @@ float RotatingPaddle::blade(double x, double y, double z, double c, double s) co
     return v > 1.0 - 1e-6 ? 1.0f : float(v);
 }
 
+std::array<int, 2> RotatingPaddle::stripOf(const AnnulusRow& row, double c, double s) const {
+    // Across the blade in its frame, a = −s x + c y − o (o: the table's edge), is linear along the
+    // row; the strip is 0 ≤ a ≤ w. A cell of margin either side for rounding: the cell's own
+    // test in place() decides.
+    const double across = c * row.y - tableOrigin_[1];
+    if (std::abs(s) < 1e-12) return across >= 0 && across <= stripWidth_ ? std::array<int, 2>{0, row.count}
+                                                                          : std::array<int, 2>{0, 0};
+    double xa = across / s, xb = (across - stripWidth_) / s; // the strip's edges as x (SI)
+    if (xa > xb) std::swap(xa, xb);
+    const auto cellOf = [&](double x) { return (x - box_.origin[0]) / box_.dx - 0.5 - row.x0; };
+    const int begin = std::max(0, int(std::floor(cellOf(xa))) - 1);
+    const int end = std::min(row.count, int(std::ceil(cellOf(xb))) + 2);
+    return {begin, std::max(begin, end)};
+}
+
+bool RotatingPaddle::deepAt(double x, double y, double c, double s, double z) const {
+    const double p[3] = {c * x + s * y, -s * x + c * y, z};
+    std::size_t node = 0, stride = 1;
+    for (int a = 0; a < 3; ++a) {
+        const int i = int(std::floor((p[a] - tableOrigin_[a]) * inverseH_));
+        if (i < 0 || i >= tableNodes_[a]) return false;
+        node += std::size_t(i) * stride;
+        stride *= std::size_t(tableNodes_[a]);
+    }
+    return deep_[node];
+}
+
 void RotatingPaddle::place(double angle, std::vector<float>& fraction, std::vector<std::uint8_t>& flags) {
     const bool first = !placed_;
     if (first) {
@@ -148,37 +207,61 @@ void RotatingPaddle::place(double angle, std::vector<float>& fraction, std::vect
         changed_.assign(annulus_.size(), 0);
     }
     const double c = std::cos(angle), s = std::sin(angle);
-    // Only cells the blade covers now or did last step are written: the strip test in blade()
-    // rejects the rest of the annulus cheaply.
-#pragma omp parallel for schedule(static)
-    for (std::size_t k = 0; k < annulus_.size(); ++k) {
-        const auto& p = annulusCentre_[k];
-        // Across the blade in its frame: most of the annulus lies outside the thin strip.
-        const double across = -s * p[0] + c * p[1] - tableOrigin_[1];
-        if (!covered_[k] && !first && (across < 0 || across > stripWidth_)) {
-            changed_[k] = 0;
-            continue;
+    // Only cells the blade covers now or did last step are written: per row, the strip across
+    // the blade at this angle and the last (whatever the blade covered lay in the last one);
+    // outside it the annulus keeps its static ε. Each cell's strip test rejects the rest cheaply.
+#pragma omp parallel for schedule(dynamic, 64)
+    for (std::size_t r = 0; r < rows_.size(); ++r) {
+        const AnnulusRow& row = rows_[r];
+        std::array<int, 2> range = stripOf(row, c, s);
+        if (!first) {
+            const auto last = stripOf(row, lastCos_, lastSin_);
+            if (last[1] > last[0])
+                range = range[1] > range[0] ? std::array<int, 2>{std::min(range[0], last[0]), std::max(range[1], last[1])}
+                                            : last;
         }
-        const float e = blade(p[0], p[1], p[2], c, s);
-        const bool now = e > 0.0f;
-        changed_[k] = now || covered_[k];
-        if (changed_[k] || first) {
-            const std::size_t cell = annulus_[k];
-            fraction[cell] = std::min(1.0f, annulusWall_[k] + e);
-            flags[cell] = std::uint8_t(now ? flags[cell] | lbm::solidTurning : flags[cell] & ~lbm::solidTurning);
+        candidates_[r] = range;
+        for (int i = range[0]; i < range[1]; ++i) {
+            const std::size_t k = row.first + std::size_t(i);
+            const float px = float(box_.origin[0] + (row.x0 + i + 0.5) * box_.dx);
+            const double across = -s * px + c * row.y - tableOrigin_[1];
+            if (!covered_[k] && (across < 0 || across > stripWidth_)) {
+                changed_[k] = 0;
+                continue;
+            }
+            // Deep in the blade now and last step: ε = 1, turning, interior, all as they are
+            // (most of the blade's cells at fine resolution).
+            const bool deep = deepAt(px, row.y, c, s, row.z);
+            if (deep && covered_[k] == 2) {
+                changed_[k] = 0;
+                continue;
+            }
+            const float e = blade(px, row.y, row.z, c, s);
+            const bool now = e > 0.0f;
+            changed_[k] = now || covered_[k];
+            if (changed_[k]) {
+                const std::size_t cell = annulus_[k];
+                fraction[cell] = std::min(1.0f, annulusWall_[k] + e);
+                flags[cell] = std::uint8_t(now ? flags[cell] | lbm::solidTurning : flags[cell] & ~lbm::solidTurning);
+            }
+            covered_[k] = char(now ? (deep ? 2 : 1) : 0);
         }
-        covered_[k] = now;
     }
-    cells_ = shaftCells_;
+    cells_.resize(shaftCells_.size());
+    if (first) cells_ = shaftCells_;
     remark_ = staticSolid_;
-    for (std::size_t k = 0; k < annulus_.size(); ++k) {
-        if (covered_[k]) cells_.push_back(annulus_[k]);
-        if (changed_[k] && annulusWall_[k] == 0.0f) remark_.push_back(annulus_[k]); // else in staticSolid_
-    }
+    for (std::size_t r = 0; r < rows_.size(); ++r)
+        for (int i = candidates_[r][0]; i < candidates_[r][1]; ++i) {
+            const std::size_t k = rows_[r].first + std::size_t(i);
+            if (covered_[k]) cells_.push_back(annulus_[k]);
+            if (changed_[k] && annulusWall_[k] == 0.0f) remark_.push_back(annulus_[k]); // else in staticSolid_
+        }
     if (first)
         lbm::markSolidInterior(fraction, box_.n, flags, {0, 0, 0}, box_.n);
     else
         lbm::markSolidInterior(fraction, box_.n, flags, remark_);
+    lastCos_ = c;
+    lastSin_ = s;
     placed_ = true;
 }
 

@@ -14,6 +14,7 @@
 #include "geometry/UspGeometry.h"
 #include "geometry/Voxelise.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -36,15 +37,28 @@ public:
     const std::vector<std::size_t>& cells() const { return cells_; }
     // Cells of the annulus (swept by the blade): what place() recomputes each step.
     std::size_t annulusCells() const { return annulus_.size(); }
+    // Of the cells covered, those deep in the paddle at this angle (and at the last).
+    std::size_t deepCells() const { return std::size_t(std::count(covered_.begin(), covered_.end(), char(2))); }
 
 private:
     float blade(double x, double y, double z, double c, double s) const;
+
+    // The annulus cells of one x row of the box: annulus_[first …] at x = x0 …, centre y and z (SI).
+    struct AnnulusRow {
+        std::size_t first;
+        int count, x0;
+        float y, z;
+    };
+    // Of a row, the annulus cells [begin, end) (offsets from its first) that the strip across the
+    // blade covers at an angle with cosine c and sine s.
+    std::array<int, 2> stripOf(const AnnulusRow& row, double c, double s) const;
 
     LatticeBox box_;
     std::vector<float> shaft_;         // static ε of the paddle outside the annulus (until placed)
     std::vector<std::size_t> shaftCells_;
     std::vector<std::size_t> annulus_; // box cells whose ε changes as the blade turns
-    std::vector<std::array<float, 3>> annulusCentre_; // their centres (SI)
+    std::vector<AnnulusRow> rows_;     // annulus_ by x row
+    std::vector<std::array<int, 2>> candidates_; // per row, the cells looked at this step
     std::vector<float> annulusWall_;   // the static ε there
     // Cells next to the annulus (until placed), then those of them and of the annulus that hold a
     // static solid: with the cells the blade covers now or did, where an interior can change.
@@ -55,11 +69,16 @@ private:
     double h_ = 0, inverseH_ = 0, stripWidth_ = 0;
     std::array<int, 3> tableNodes_{};
     std::vector<float> table_;
+    // Per table node: whether a cell whose centre lies in the node's fine cell is deep in the
+    // paddle — it and its 18 neighbours have ε = 1 by the table, so its interior bit is set.
+    std::vector<bool> deep_;
+    bool deepAt(double x, double y, double c, double s, double z) const;
     std::vector<std::size_t> cells_;
-    // Per annulus cell, this step, and the cells whose interior to re-mark (kept: no allocation
-    // per step).
+    // Per annulus cell, this step: covered_ (1; 2: and deep), changed_; and the cells whose
+    // interior to re-mark (kept: no allocation per step).
     std::vector<char> covered_, changed_;
     std::vector<std::size_t> remark_;
+    double lastCos_ = 1, lastSin_ = 0; // the angle of the last call
     bool placed_ = false;
 };
 

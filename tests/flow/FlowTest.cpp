@@ -100,6 +100,45 @@ TEST(RotatingPaddle, VolumeAtEveryAngleAndCloseToTheTurnedStl) {
     }
 }
 
+// Each step place() rewrites only the cells the blade covers now or did, skips those deep in it
+// at both angles, and re-marks the interior of the changed ones: after many small turns that must
+// be what placing the paddle afresh at the last angle gives, bit for bit.
+TEST(RotatingPaddle, TurningInSmallStepsEqualsPlacingAfresh) {
+    const UspDimensions dims;
+    const double dx = 0.6e-3; // the 4 mm blade 6.7 cells thick: some of it deep
+    LatticeBox box;
+    box.dx = dx;
+    box.n = {136, 136, 40};
+    box.origin = {-68 * dx, -68 * dx, dims.bladeClearance - 4 * dx};
+    const TriangleMesh paddle = paddleMesh(dims);
+    RotatingPaddle turning(paddle, dims, box), fresh(paddle, dims, box);
+    std::vector<float> eps(box.cells(), 0.0f), epsFresh(box.cells(), 0.0f);
+    // A wall through part of the annulus, so the static solid in it is kept too.
+    for (int z = 0; z < 6; ++z)
+        for (int y = 0; y < box.n[1]; ++y)
+            for (int x = 0; x < box.n[0]; ++x) eps[box.index(x, y, z)] = epsFresh[box.index(x, y, z)] = z < 5 ? 1.0f : 0.3f;
+    std::vector<std::uint8_t> flags, flagsFresh;
+    double angle = 0.2;
+    turning.place(angle, eps, flags);
+    std::size_t deepest = 0;
+    for (int k = 0; k < 300; ++k) {
+        angle += 0.0015; // 0.1 cells a step at the blade's tip
+        turning.place(angle, eps, flags);
+        deepest = std::max(deepest, turning.deepCells());
+    }
+    fresh.place(angle, epsFresh, flagsFresh);
+    std::size_t differentEps = 0, differentFlags = 0;
+    for (std::size_t c = 0; c < eps.size(); ++c) {
+        differentEps += eps[c] != epsFresh[c];
+        differentFlags += flags[c] != flagsFresh[c];
+    }
+    std::printf("covered %zu cells, %zu of them deep (skipped)\n", turning.cells().size(), deepest);
+    EXPECT_GT(deepest, turning.cells().size() / 10); // the skip is exercised
+    EXPECT_EQ(differentEps, 0u);
+    EXPECT_EQ(differentFlags, 0u);
+    EXPECT_EQ(turning.cells(), fresh.cells());
+}
+
 TEST(Slabs, SplitCoversEveryLayerOnceAndRefusesTooThinSlabs) {
     for (const int ranks : {1, 2, 3, 4, 7}) {
         int next = 0;
