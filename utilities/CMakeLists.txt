@@ -7,3 +7,6 @@ target_link_libraries(checkCase PRIVATE tabletsim::flow tabletsim::geometry tabl
 
 add_executable(compareProfiles compareProfiles.cpp)
 target_link_libraries(compareProfiles PRIVATE tabletsim::analysis)
+
+add_executable(mapFields mapFields.cpp)
+target_link_libraries(mapFields PRIVATE tabletsim::flow)

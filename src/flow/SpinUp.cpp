@@ -10,11 +10,13 @@
 #include "io/CsvWriter.h"
 #include "io/PvdCollection.h"
 #include "io/TimeFolder.h"
+#include "io/VtkReaders.h"
 #include "io/VtkWriters.h"
 #include "lbm/StabilityMap.h"
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -127,7 +129,170 @@ std::vector<std::string> cylindricalColumns(const std::string& prefix) {
             prefix + "p [Pa]"};
 }
 
+// The flow runs on z slabs, one per rank, as decompose.yaml says.
+void checkDecomposition(const Case& c, int ranks) {
+    const Dict decompose = c.dictionary("decompose");
+    const Decomposition decomposition = readDecomposition(decompose);
+    checkRanks(decomposition, ranks, decompose);
+    if (ranks > 1 && (decomposition.method != "slabs" || decomposition.direction != 2))
+        decompose.fail("method", "the flow splits the lattice into z slabs: use method: slabs, direction: z");
+}
+
+// Trilinear interpolation of cell-centred fields, clamped to the outermost cell centres.
+struct CellInterpolator {
+    const io::ImageGrid& grid;
+    // Weights and cells of the 8 cells around point p.
+    void around(const std::array<double, 3>& p, std::size_t cell[8], double weight[8]) const {
+        int i[3];
+        double t[3];
+        for (int a = 0; a < 3; ++a) {
+            const int n = grid.cells[std::size_t(a)];
+            const double q = (p[std::size_t(a)] - grid.origin[std::size_t(a)]) / grid.spacing - 0.5;
+            i[a] = std::clamp(int(std::floor(q)), 0, std::max(n - 2, 0));
+            t[a] = n > 1 ? std::clamp(q - i[a], 0.0, 1.0) : 0.0;
+        }
+        for (int k = 0; k < 8; ++k) {
+            const int d[3] = {k & 1, (k >> 1) & 1, (k >> 2) & 1};
+            std::size_t at = 0;
+            weight[k] = 1;
+            for (int a = 2; a >= 0; --a) {
+                const int v = std::min(i[a] + d[a], grid.cells[std::size_t(a)] - 1);
+                at = at * std::size_t(grid.cells[std::size_t(a)]) + std::size_t(v);
+                weight[k] *= d[a] ? t[a] : 1 - t[a];
+            }
+            cell[k] = at;
+        }
+    }
+};
+
 } // namespace
+
+void mapFields(const Case& target, const fs::path& sourceCase, const std::string& sourceTime, MPI_Comm comm) {
+    int ranks = 1;
+    MPI_Comm_size(comm, &ranks);
+    auto& o = Log::out();
+    checkDecomposition(target, ranks);
+    // The source's time folder.
+    const std::vector<io::TimeEntry> times = io::listTimes(sourceCase);
+    if (times.empty())
+        throw InputError(sourceCase.string() + ": no complete time folder to map from (run spinUpFlow there first)");
+    const io::TimeEntry* from = &times.back();
+    if (sourceTime != "latestTime") {
+        from = nullptr;
+        std::string valid;
+        for (const auto& t : times) {
+            if (t.folder.filename() == sourceTime) from = &t;
+            valid += (valid.empty() ? "" : ", ") + t.folder.filename().string();
+        }
+        if (!from)
+            throw InputError(sourceCase.string() + ": no time folder '" + sourceTime + "' (valid: latestTime, " + valid +
+                             ")");
+    }
+    const io::TimeInfo info = io::readTimeInfo(from->folder, false);
+    if (info.application != "spinUpFlow" && info.application != "mapFields")
+        throw InputError(from->folder.string() + "/time.yaml: written by " + info.application +
+                         ", not spinUpFlow: mapFields maps a flow");
+    const double time = info.time, angle = std::stod(info.extra["paddleAngle"].as<std::string>());
+    for (const auto& t : io::listTimes(target.root()))
+        if (t.time >= time * (1 - 1e-12))
+            throw InputError(t.folder.string() + ": the target already has time " + t.folder.filename().string() +
+                             ", at or after the source's " + from->folder.filename().string() +
+                             ", which spinUpFlow would start from instead: remove it (./Allclean) or map into a fresh case");
+
+    std::vector<std::string> warnings;
+    const FlowSetup setup = readFlowSetup(target, warnings);
+    for (const auto& w : warnings) Log::warning(w);
+    const io::ImageFields source = io::readImageData(from->folder / "U.pvti", {"U [m/s]", "p [Pa]"});
+    const auto& g = source.grid;
+    const auto& n = setup.lattice.box.n;
+    o << std::setprecision(5) << "Source: " << from->folder.string() << " (time " << time << " s, paddle angle " << angle
+      << " rad), " << g.cells[0] << " x " << g.cells[1] << " x " << g.cells[2] << " cells of " << g.spacing * 1e3
+      << " mm\nTarget: " << n[0] << " x " << n[1] << " x " << n[2] << " cells of " << setup.units.dx * 1e3 << " mm, "
+      << setup.fluid.collision << ", " << (setup.fluid.doublePrecision ? "fp64" : "fp32") << "\n";
+
+    std::unique_ptr<VesselFlow> flow = makeVesselFlow(setup, comm);
+    // An even step near time / dt: the populations go in for that parity.
+    const long long step = 2 * std::llround(time / (2 * setup.units.dt));
+    flow->setSteps(step);
+    flow->placePaddle(angle); // for the fields written (the liquid's share of each cell)
+    const CellInterpolator at{g};
+    const std::vector<float>& U = source.fields.at("U [m/s]");
+    const std::vector<float>& p = source.fields.at("p [Pa]");
+    flow->setEquilibrium([&](const std::array<double, 3>& x) {
+        std::size_t cell[8];
+        double w[8];
+        at.around(x, cell, w);
+        FlowSample s;
+        for (int k = 0; k < 8; ++k) {
+            for (int a = 0; a < 3; ++a) s.U[std::size_t(a)] += w[k] * U[3 * cell[k] + std::size_t(a)];
+            s.p += w[k] * p[cell[k]];
+        }
+        return s;
+    });
+    const FlowMeans means = flow->means();
+    o << "Mapped at equilibrium: volume-mean kinetic energy " << means.kineticEnergy << " m2/s2\n";
+
+    io::PvdCollection pvd = io::PvdCollection::loadOrCreate(target.root() / "spinUpFlow.pvd");
+    int rank = 0;
+    MPI_Comm_rank(comm, &rank);
+    if (rank == 0) pvd.dropAfter(time);
+    io::TimeInfo written;
+    written.time = time;
+    written.step = step;
+    written.application = "mapFields";
+    written.input = fs::absolute(from->folder).lexically_normal().string();
+    written.extra["developed"] = false;
+    // The developed-flow criterion starts afresh: the revolutions before say nothing of this lattice.
+    Criterion criterion;
+    criterion.revolution = (long long)std::floor(angle / (2 * std::numbers::pi));
+    written.extra["developedFlow"] = criterion.save();
+    writeFlowTime(target, setup, *flow, pvd, written, angle, comm);
+}
+
+fs::path writeFlowTime(const Case& c, const FlowSetup& setup, const VesselFlow& flow, io::PvdCollection& pvd,
+                       io::TimeInfo info, double angle, MPI_Comm comm) {
+    int rank = 0, ranks = 1;
+    MPI_Comm_rank(comm, &rank);
+    MPI_Comm_size(comm, &ranks);
+    // State, fields, paddle surface in <t>.tmp/, renamed to <t>/ when complete.
+    std::unique_ptr<io::TimeFolderWriter> writer;
+    std::string folder;
+    if (rank == 0) {
+        writer = std::make_unique<io::TimeFolderWriter>(c.root(), info.time);
+        folder = writer->path().string();
+    }
+    int length = int(folder.size());
+    MPI_Bcast(&length, 1, MPI_INT, 0, comm);
+    folder.resize(std::size_t(length));
+    MPI_Bcast(folder.data(), length, MPI_CHAR, 0, comm);
+    flow.writeState(folder);
+    flow.writeFields(fs::path(folder) / "U.pvti");
+    MPI_Barrier(comm);
+    fs::path done;
+    if (rank == 0) {
+        io::writeSurface(fs::path(folder) / "paddle.vtp", [&] {
+            const TriangleMesh turned = paddleMesh(setup.dims, angle);
+            std::vector<std::array<double, 9>> soup;
+            for (const auto& tri : turned.triangles)
+                soup.push_back({tri.v[0].x, tri.v[0].y, tri.v[0].z, tri.v[1].x, tri.v[1].y, tri.v[1].z, tri.v[2].x,
+                                tri.v[2].y, tri.v[2].z});
+            return soup;
+        }());
+        for (int r = 0; r < ranks; ++r) writer->addStateFile(stateFileName(r));
+        info.dt = setup.units.dt;
+        info.extra["paddleAngle"] = exactText(angle);
+        info.extra["omega"] = exactText(paddleOmega(setup.fluid, info.time));
+        info.extra["rpm"] = exactText(setup.fluid.rpm);
+        info.extra["ranks"] = ranks;
+        info.extra["precision"] = setup.fluid.doublePrecision ? "double" : "float";
+        done = writer->commit(info);
+        pvd.add(info.time, done / "U.pvti", 0);
+        pvd.add(info.time, done / "paddle.vtp", 1);
+        Log::out() << "Wrote time " << done.filename().string() << '\n';
+    }
+    MPI_Barrier(comm);
+    return done;
+}
 
 void runSpinUp(const Case& c, MPI_Comm comm, bool dryRun) {
     int rank = 0, ranks = 1;
@@ -137,11 +302,7 @@ void runSpinUp(const Case& c, MPI_Comm comm, bool dryRun) {
     const Dict controlDict = c.dictionary("control");
     const Control control = readControl(controlDict);
     controlDict.checkUnknown();
-    const Dict decompose = c.dictionary("decompose");
-    const Decomposition decomposition = readDecomposition(decompose);
-    checkRanks(decomposition, ranks, decompose);
-    if (ranks > 1 && (decomposition.method != "slabs" || decomposition.direction != 2))
-        decompose.fail("method", "spinUpFlow splits the lattice into z slabs: use method: slabs, direction: z");
+    checkDecomposition(c, ranks);
 
     // Where the run starts; a continued run keeps its lattice, and may change rpm.
     const std::optional<io::TimeEntry> from = io::startTime(c.root(), control);
@@ -149,7 +310,7 @@ void runSpinUp(const Case& c, MPI_Comm comm, bool dryRun) {
     double keepDt = 0;
     if (from) {
         info = io::readTimeInfo(from->folder);
-        if (info->application != "spinUpFlow")
+        if (info->application != "spinUpFlow" && info->application != "mapFields")
             throw InputError(from->folder.string() + "/time.yaml: written by " + info->application +
                              ", not spinUpFlow: move it away or set startFrom in system/control.yaml");
         const int writtenRanks = info->extra["ranks"].as<int>();
@@ -386,49 +547,14 @@ void runSpinUp(const Case& c, MPI_Comm comm, bool dryRun) {
         }
         if (!loop.writeNow()) continue;
 
-        // The time folder: state, fields, paddle surface; renamed from <t>.tmp when complete.
-        std::unique_ptr<io::TimeFolderWriter> writer;
-        std::string folder;
-        if (rank == 0) {
-            writer = std::make_unique<io::TimeFolderWriter>(c.root(), t);
-            folder = writer->path().string();
-        }
-        int length = int(folder.size());
-        MPI_Bcast(&length, 1, MPI_INT, 0, comm);
-        folder.resize(std::size_t(length));
-        MPI_Bcast(folder.data(), length, MPI_CHAR, 0, comm);
-        flow->writeState(folder);
-        flow->writeFields(fs::path(folder) / "U.pvti");
-        MPI_Barrier(comm);
-        if (rank == 0) {
-            io::writeSurface(fs::path(folder) / "paddle.vtp", [&] {
-                const TriangleMesh turned = paddleMesh(setup.dims, angle);
-                std::vector<std::array<double, 9>> soup;
-                for (const auto& tri : turned.triangles)
-                    soup.push_back({tri.v[0].x, tri.v[0].y, tri.v[0].z, tri.v[1].x, tri.v[1].y, tri.v[1].z, tri.v[2].x,
-                                    tri.v[2].y, tri.v[2].z});
-                return soup;
-            }());
-            for (int r = 0; r < ranks; ++r) writer->addStateFile(stateFileName(r));
-            io::TimeInfo written;
-            written.time = t;
-            written.step = loop.step();
-            written.dt = u.dt;
-            written.application = "spinUpFlow";
-            written.input = from ? from->folder.filename().string() : "none";
-            written.extra["paddleAngle"] = exactText(angle);
-            written.extra["omega"] = exactText(paddleOmega(setup.fluid, t));
-            written.extra["rpm"] = exactText(setup.fluid.rpm);
-            written.extra["ranks"] = ranks;
-            written.extra["precision"] = setup.fluid.doublePrecision ? "double" : "float";
-            written.extra["developed"] = developed;
-            written.extra["developedFlow"] = criterion.save();
-            const fs::path done = writer->commit(written);
-            pvd.add(t, done / "U.pvti", 0);
-            pvd.add(t, done / "paddle.vtp", 1);
-            o << "Wrote time " << done.filename().string() << '\n';
-        }
-        MPI_Barrier(comm);
+        io::TimeInfo written;
+        written.time = t;
+        written.step = loop.step();
+        written.application = "spinUpFlow";
+        written.input = from ? from->folder.filename().string() : "none";
+        written.extra["developed"] = developed;
+        written.extra["developedFlow"] = criterion.save();
+        writeFlowTime(c, setup, *flow, pvd, written, angle, comm);
     }
     // Peak resident memory over all ranks per lattice cell (getrusage: kB on Linux).
     rusage usage{};

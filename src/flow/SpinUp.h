@@ -5,6 +5,11 @@
 // (torque and power number, the criterion's history, probes, the sampling zone).
 #include "VesselFlow.h"
 #include "core/Case.h"
+#include "io/PvdCollection.h"
+#include "io/TimeFolder.h"
+
+#include <filesystem>
+#include <string>
 
 #include <mpi.h>
 
@@ -22,5 +27,19 @@ double paddleOmega(const lbm::FluidSettings& f, double t);
 double powerNumber(double torque, double omega, double density, double diameter);
 
 void runSpinUp(const Case& c, MPI_Comm comm, bool dryRun);
+
+// Writes time folder info.time of case c (collective): every rank's restart state, U, p and ε
+// for ParaView, the paddle at `angle`; then time.yaml (info, with dt and the flow's own entries:
+// paddleAngle, omega, rpm, ranks, precision) and the two entries of spinUpFlow.pvd. Returns the
+// folder on rank 0 (empty elsewhere).
+std::filesystem::path writeFlowTime(const Case& c, const FlowSetup& setup, const VesselFlow& flow,
+                                    io::PvdCollection& pvd, io::TimeInfo info, double angle, MPI_Comm comm);
+
+// mapFields: starts case `target` from the velocity and pressure of a spinUpFlow time folder of
+// another case (`sourceTime`: a time name, or latestTime), interpolated trilinearly onto the
+// target's lattice at equilibrium; any resolution, operator, precision or rank count. Writes the
+// target's time folder of the source's time and paddle angle, from which spinUpFlow continues.
+void mapFields(const Case& target, const std::filesystem::path& sourceCase, const std::string& sourceTime,
+               MPI_Comm comm);
 
 } // namespace tabletsim::flow

@@ -67,6 +67,7 @@ public:
         halo_.exchange(field_);
         surface_.apply(field_);
     }
+    void placePaddle(double angle) override { paddle_.place(angle, fraction_, flags_); }
     long long steps() const override { return field_.steps(); }
     void setSteps(long long s) override { field_.setSteps(s); }
     double paddleTorque() const override {
@@ -209,6 +210,22 @@ public:
         };
         io::ImageGrid grid{{global_.origin[0], global_.origin[1], global_.origin[2]}, global_.dx, global_.n};
         io::writeImageData(comm_, pvti, grid, pieces, fieldsOf);
+    }
+
+    void setEquilibrium(const std::function<FlowSample(const std::array<double, 3>&)>& at) override {
+        const double c = setup_.units.dx / setup_.units.dt, dx = local_.dx;
+        T f[lbm::D3Q19::q];
+        for (int z = 0; z < local_.n[2]; ++z)
+            for (int y = 0; y < local_.n[1]; ++y)
+                for (int x = 0; x < local_.n[0]; ++x) {
+                    const FlowSample s = at({local_.origin[0] + (x + 0.5) * dx, local_.origin[1] + (y + 0.5) * dx,
+                                             local_.origin[2] + (z + 0.5) * dx});
+                    // The inverse of toSi().
+                    const T rho = T(1.0 + 3.0 * s.p / (setup_.fluid.density * c * c));
+                    const T u[3] = {T(s.U[0] / c), T(s.U[1] / c), T(s.U[2] / c)};
+                    for (int i = 0; i < lbm::D3Q19::q; ++i) f[i] = lbm::Cell<T>::equilibrium(i, rho, u);
+                    field_.store(x, y, z, f);
+                }
     }
 
     std::string writeState(const std::filesystem::path& folder) const override {

@@ -12,6 +12,7 @@
 
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -49,6 +50,8 @@ public:
     // paddle where it is now placed (the blade's leading cells carry most of it: measured after
     // the step, with the old placement, it came out 6× lower).
     virtual void step(double angle, double omega, bool measureTorque = false) = 0;
+    // The paddle's solid at `angle` without a step (step() places it itself).
+    virtual void placePaddle(double angle) = 0;
     virtual long long steps() const = 0;
     virtual void setSteps(long long steps) = 0;
     // Collective over the communicator:
@@ -65,6 +68,10 @@ public:
     // and the count. Azimuthal sums: divided by the count they are the bin's means.
     virtual std::vector<std::array<double, 4>> radialSums(double z) const = 0;
     virtual void writeFields(const std::filesystem::path& pvti) const = 0;
+    // Every cell of this rank (its ghost layers too) at the equilibrium of the velocity and
+    // pressure that `at` gives at the cell's centre (SI, as sample() returns them), stored for the
+    // parity of steps(): a flow started from fields (mapFields).
+    virtual void setEquilibrium(const std::function<FlowSample(const std::array<double, 3>&)>& at) = 0;
     // This rank's restart state in `folder`; returns the file name (one per rank).
     virtual std::string writeState(const std::filesystem::path& folder) const = 0;
     virtual void readState(const std::filesystem::path& folder) = 0;

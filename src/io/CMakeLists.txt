@@ -1,6 +1,6 @@
 tabletsim_library(io
   SOURCES AtomicFile.cpp Checksum.cpp CsvWriter.cpp PvdCollection.cpp StateFile.cpp Text.cpp
-          TimeFolder.cpp VtkWriters.cpp
+          TimeFolder.cpp VtkReaders.cpp VtkWriters.cpp
   DEPENDS tabletsim::core VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOParallelXML
           MPI::MPI_CXX)
 # None of these VTK modules has object-factory overrides today; autoinit keeps it right if one

@@ -123,3 +123,36 @@ awk -F, 'NR > 1 {
     print "profiles: " rows " rows over 2 heights"
 }' $csv || fail "profiles.csv"
 cd .. || exit 1
+
+# mapFields: one case's flow onto another's lattice. Onto the same lattice, from 2 ranks onto 1,
+# it gives the source's velocities to fp32 rounding (bound 1e-6 m/s; measured 1.5e-8 at 2 mm) and
+# its time and paddle angle; spinUpFlow continues from the mapped folder. Onto a lattice twice as
+# fine the kinetic energy stays within 15 % of the source's (measured: see the log line; the
+# walls and blade move by part of a coarse cell). A second mapping into the same case, and an
+# unknown -sourceTime, are refused by name; neither writes anything.
+cp -r base m1
+sed -i "s/endTime: 0.2/endTime: 0.3/" m1/system/control.yaml
+mapFields -case m1 r2 > m1/log.mapFields 2>&1 || { cat m1/log.mapFields; fail "mapFields"; }
+[ -f "m1/$last/populations.r0.state" ] || fail "mapFields wrote no state in m1/$last"
+$compare "r2/$last/U.pvti" "m1/$last/U.pvti" > m1/log.compare
+awk '/^U / { found = 1; d = $NF } END { exit !(found && d + 0 < 1e-6) }' m1/log.compare ||
+    { cat m1/log.compare; fail "mapped velocities differ from the source's by more than 1e-6 m/s"; }
+angle() { grep paddleAngle "$1/time.yaml" | awk '{print $2}'; }
+[ "$(angle "r2/$last")" = "$(angle "m1/$last")" ] || fail "the mapped paddle angle is not the source's"
+grep -q "application: mapFields" "m1/$last/time.yaml" || fail "time.yaml does not name mapFields"
+spinUpFlow -case m1 > m1/log.spinUpFlow 2>&1 || { cat m1/log.spinUpFlow; fail "spinUpFlow after mapFields"; }
+grep -q "Continuing from time $last" m1/log.spinUpFlow || fail "spinUpFlow did not continue from the mapped folder"
+cp -r base m2
+sed -i "s/dx: 4.0e-3/dx: 2.0e-3/" m2/system/fluid.yaml
+mapFields -case m2 r2 > m2/log.mapFields 2>&1 || { cat m2/log.mapFields; fail "mapFields onto 2 mm"; }
+ke() { sed -n 's/.*kinetic energy \([0-9.e+-]*\) m2\/s2.*/\1/p' "$1/log.mapFields"; }
+echo "mapped kinetic energy: same lattice $(ke m1), twice as fine $(ke m2) m2/s2"
+awk -v a="$(ke m1)" -v b="$(ke m2)" 'BEGIN { exit !(a > 0 && b / a > 0.85 && b / a < 1.15) }' ||
+    fail "the kinetic energy mapped onto 2 mm is not within 15 % of the source's"
+before=$(ls m2 | sort)
+mapFields -case m2 r2 > m2/log.again 2>&1 && fail "a second mapping into m2 was not refused"
+grep -q "remove it" m2/log.again || { cat m2/log.again; fail "the refusal does not say what to do"; }
+mapFields -case m2 r2 -sourceTime 9.99 > m2/log.badTime 2>&1 && fail "an unknown -sourceTime was not refused"
+grep -q "valid: latestTime, " m2/log.badTime || { cat m2/log.badTime; fail "the refusal does not list the times"; }
+[ "$(ls m2 | grep -v 'log.again\|log.badTime' | sort)" = "$before" ] || fail "a refused mapping changed the case"
+echo "mapFields: same lattice to rounding, continued, refusals by name"
