@@ -33,8 +33,8 @@ double wallSeconds() {
 }
 
 // noSolid: the PSM kernel on ε = 0 everywhere, what the fluid of a vessel pays for the PSM path.
-// circle: only the cells of the cylinder inscribed in the x–y square are updated (live row
-// spans, as in the vessel), rates per updated cell.
+// circle: only the cells of the cylinder inscribed in the x–y rectangle (centred, the shorter side
+// across) are updated (live row spans, as in the vessel), rates per updated cell.
 template <class T>
 void profile(const KernelChoice& choice, std::array<int, 3> n, int steps, bool noSolid = false, bool circle = false) {
     FlowField<T> field(n);
@@ -59,7 +59,7 @@ void profile(const KernelChoice& choice, std::array<int, 3> n, int steps, bool n
     if (circle) {
         rows.resize(std::size_t(n[1]) * n[2]);
         live = 0;
-        const double c = 0.5 * n[0], r2 = 0.25 * n[0] * n[0];
+        const double c = 0.5 * n[0], r2 = 0.25 * std::min(n[0], n[1]) * std::min(n[0], n[1]);
         for (int z = 0; z < n[2]; ++z)
             for (int y = 0; y < n[1]; ++y) {
                 const double dy = y + 0.5 - 0.5 * n[1], h = r2 - dy * dy;

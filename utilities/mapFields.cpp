@@ -24,6 +24,6 @@ int main(int argc, char** argv) {
         if (app.positional().size() != 1)
             throw InputError("give one source case: mapFields SOURCECASE [-sourceTime TIME] [-case DIR]");
         flow::mapFields(app.runCase(), app.positional()[0], app.has("sourceTime") ? app.value("sourceTime") : "latestTime",
-                        MPI_COMM_WORLD);
+                        MPI_COMM_WORLD, app.dryRun());
     });
 }

@@ -70,7 +70,8 @@ RotatingPaddle::RotatingPaddle(const TriangleMesh& paddle, const UspDimensions& 
     for (int z = annulusLo_[2]; z < annulusHi_[2]; ++z)
         for (int y = annulusLo_[1]; y < annulusHi_[1]; ++y) {
             const double cy = box.origin[1] + (y + 0.5) * dx;
-            AnnulusRow row{annulus_.size(), 0, 0, float(cy), float(box.origin[2] + (z + 0.5) * dx)};
+            AnnulusRow row{annulus_.size(), 0, 0, float(cy), float(box.origin[2] + (z + 0.5) * dx),
+                           z == 0 || z == box.n[2] - 1};
             for (int x = annulusLo_[0]; x < annulusHi_[0]; ++x) {
                 const double cx = box.origin[0] + (x + 0.5) * dx;
                 if (std::hypot(cx, cy) > reach + 0.5 * dx) continue;
@@ -120,13 +121,14 @@ RotatingPaddle::RotatingPaddle(const TriangleMesh& paddle, const UspDimensions& 
     table_ = boxSum(sy, n2, 2, refine, n3);
     tableNodes_ = n3;
     // Deep nodes: wholly covered (ε = 1 exactly) over a window holding every node that the
-    // trilinear lookups of a cell centred in the node's fine cell and of its 18 neighbours use:
-    // in the paddle's frame a neighbour lies up to √2 dx away across z and dx along it, plus a
-    // node for the interpolation and one for the centre's place in the fine cell.
-    const int across = int(std::ceil(std::sqrt(2.0) * refine)) + 2, along = refine + 2;
+    // trilinear lookups of a cell centred in the node's fine cell and of its 18 neighbours use.
+    // In the paddle's frame a neighbour lies up to √2 dx away in the horizontal plane and dx
+    // vertically; the lookups need [i − 6, i + 7] and [i − 4, i + 5] nodes, the windows take
+    // ±8 and ±6 (a node of slack each way).
+    const int horizontal = int(std::ceil(std::sqrt(2.0) * refine)) + 2, vertical = refine + 2;
     std::vector<char> ones(table_.size());
     for (std::size_t k = 0; k < table_.size(); ++k) ones[k] = table_[k] == 1.0f;
-    for (int a = 0; a < 3; ++a) erode(ones, tableNodes_, a, a == 2 ? along : across);
+    for (int a = 0; a < 3; ++a) erode(ones, tableNodes_, a, a == 2 ? vertical : horizontal);
     deep_.assign(ones.begin(), ones.end());
     tableOrigin_ = fine.origin; // node (i, j, k) at origin + (i, j, k) h: the fine cells' corners
     stripWidth_ = (tableNodes_[1] - 1) * h_;   // the table's extent across the blade
@@ -162,11 +164,15 @@ std::array<int, 2> RotatingPaddle::stripOf(const AnnulusRow& row, double c, doub
     // row; the strip is 0 ≤ a ≤ w. A cell of margin either side for rounding: the cell's own
     // test in place() decides.
     const double across = c * row.y - tableOrigin_[1];
-    if (std::abs(s) < 1e-12) return across >= 0 && across <= stripWidth_ ? std::array<int, 2>{0, row.count}
-                                                                          : std::array<int, 2>{0, 0};
+    if (std::abs(s) < 1e-12) // along the row: the whole row or none (a cell's width of margin)
+        return across >= -box_.dx && across <= stripWidth_ + box_.dx ? std::array<int, 2>{0, row.count}
+                                                                     : std::array<int, 2>{0, 0};
     double xa = across / s, xb = (across - stripWidth_) / s; // the strip's edges as x (SI)
     if (xa > xb) std::swap(xa, xb);
-    const auto cellOf = [&](double x) { return (x - box_.origin[0]) / box_.dx - 0.5 - row.x0; };
+    // As cells of the row, clamped before the int: at small s the edges lie far outside.
+    const auto cellOf = [&](double x) {
+        return std::clamp((x - box_.origin[0]) / box_.dx - 0.5 - row.x0, -2.0, double(row.count) + 2.0);
+    };
     const int begin = std::max(0, int(std::floor(cellOf(xa))) - 1);
     const int end = std::min(row.count, int(std::ceil(cellOf(xb))) + 2);
     return {begin, std::max(begin, end)};
@@ -231,7 +237,7 @@ void RotatingPaddle::place(double angle, std::vector<float>& fraction, std::vect
             }
             // Deep in the blade now and last step: ε = 1, turning, interior, all as they are
             // (most of the blade's cells at fine resolution).
-            const bool deep = deepAt(px, row.y, c, s, row.z);
+            const bool deep = !row.face && deepAt(px, row.y, c, s, row.z);
             if (deep && covered_[k] == 2) {
                 changed_[k] = 0;
                 continue;
@@ -247,8 +253,7 @@ void RotatingPaddle::place(double angle, std::vector<float>& fraction, std::vect
             covered_[k] = char(now ? (deep ? 2 : 1) : 0);
         }
     }
-    cells_.resize(shaftCells_.size());
-    if (first) cells_ = shaftCells_;
+    cells_.assign(shaftCells_.begin(), shaftCells_.end()); // (capacity kept: no allocation)
     remark_ = staticSolid_;
     for (std::size_t r = 0; r < rows_.size(); ++r)
         for (int i = candidates_[r][0]; i < candidates_[r][1]; ++i) {

@@ -43,11 +43,14 @@ public:
 private:
     float blade(double x, double y, double z, double c, double s) const;
 
-    // The annulus cells of one x row of the box: annulus_[first …] at x = x0 …, centre y and z (SI).
+    // The annulus cells of one x row of the box: annulus_[first …] at x = x0 …, centre y and z (SI);
+    // face: the row lies in the box's first or last layer, where markSolidInterior's neighbours
+    // wrap around to the other face (so its cells are never skipped as deep).
     struct AnnulusRow {
         std::size_t first;
         int count, x0;
         float y, z;
+        bool face;
     };
     // Of a row, the annulus cells [begin, end) (offsets from its first) that the strip across the
     // blade covers at an angle with cosine c and sine s.

@@ -80,6 +80,17 @@ struct Criterion {
     long long energySamples = 0, torqueSamples = 0;
     double lastEnergy = 0, lastTorque = 0; // means of the last completed revolution
     bool hasLast = false;
+    // The first revolution the criterion counts: 0 from rest; after a restart that changes the
+    // flow (another rpm, a mapped lattice) the first whole one, so the part revolution the run
+    // starts in is neither counted towards minimumRevolutions nor compared with.
+    long long firstRevolution = 0;
+
+    static Criterion startingAt(double angle) {
+        Criterion c;
+        c.revolution = (long long)std::floor(angle / (2 * std::numbers::pi));
+        c.firstRevolution = c.revolution + 1;
+        return c;
+    }
 
     YAML::Node save() const {
         YAML::Node n;
@@ -88,6 +99,7 @@ struct Criterion {
         n["sumTorque"] = exactText(sumTorque);
         n["energySamples"] = energySamples;
         n["torqueSamples"] = torqueSamples;
+        n["firstRevolution"] = firstRevolution;
         if (hasLast) {
             n["lastKineticEnergy"] = exactText(lastEnergy);
             n["lastTorque"] = exactText(lastTorque);
@@ -100,6 +112,7 @@ struct Criterion {
         sumTorque = std::stod(n["sumTorque"].as<std::string>());
         energySamples = n["energySamples"].as<long long>();
         torqueSamples = n["torqueSamples"].as<long long>();
+        firstRevolution = n["firstRevolution"] ? n["firstRevolution"].as<long long>() : 0;
         hasLast = bool(n["lastKineticEnergy"]);
         if (hasLast) {
             lastEnergy = std::stod(n["lastKineticEnergy"].as<std::string>());
@@ -147,9 +160,11 @@ struct CellInterpolator {
         double t[3];
         for (int a = 0; a < 3; ++a) {
             const int n = grid.cells[std::size_t(a)];
-            const double q = (p[std::size_t(a)] - grid.origin[std::size_t(a)]) / grid.spacing - 0.5;
-            i[a] = std::clamp(int(std::floor(q)), 0, std::max(n - 2, 0));
-            t[a] = n > 1 ? std::clamp(q - i[a], 0.0, 1.0) : 0.0;
+            // Clamped as a double first: a point far outside must not overflow the int.
+            const double q = std::clamp((p[std::size_t(a)] - grid.origin[std::size_t(a)]) / grid.spacing - 0.5, 0.0,
+                                        double(std::max(n - 1, 0)));
+            i[a] = std::min(int(q), std::max(n - 2, 0));
+            t[a] = n > 1 ? q - i[a] : 0.0;
         }
         for (int k = 0; k < 8; ++k) {
             const int d[3] = {k & 1, (k >> 1) & 1, (k >> 2) & 1};
@@ -165,67 +180,105 @@ struct CellInterpolator {
     }
 };
 
+// The source folder of mapFields: latestTime, or the folder whose name reads as that time.
+const io::TimeEntry& sourceFolder(const fs::path& sourceCase, const std::vector<io::TimeEntry>& times,
+                                  const std::string& sourceTime) {
+    if (times.empty())
+        throw InputError(fs::absolute(sourceCase).string() + ": no complete time folder to map from (run spinUpFlow there first)");
+    if (sourceTime == "latestTime") return times.back();
+    const std::optional<double> want = parseTimeName(sourceTime);
+    std::string valid;
+    for (const auto& t : times) {
+        if (want && std::abs(t.time - *want) <= 1e-9 * std::max(1.0, std::abs(*want))) return t;
+        valid += (valid.empty() ? "" : ", ") + t.folder.filename().string();
+    }
+    throw InputError(fs::absolute(sourceCase).string() + ": no time folder '" + sourceTime +
+                     "' (valid: latestTime, " + valid + ")");
+}
+
 } // namespace
 
-void mapFields(const Case& target, const fs::path& sourceCase, const std::string& sourceTime, MPI_Comm comm) {
-    int ranks = 1;
+void mapFields(const Case& target, const fs::path& sourceCase, const std::string& sourceTime, MPI_Comm comm,
+               bool dryRun) {
+    int rank = 0, ranks = 1;
+    MPI_Comm_rank(comm, &rank);
     MPI_Comm_size(comm, &ranks);
     auto& o = Log::out();
     checkDecomposition(target, ranks);
-    // The source's time folder.
-    const std::vector<io::TimeEntry> times = io::listTimes(sourceCase);
-    if (times.empty())
-        throw InputError(sourceCase.string() + ": no complete time folder to map from (run spinUpFlow there first)");
-    const io::TimeEntry* from = &times.back();
-    if (sourceTime != "latestTime") {
-        from = nullptr;
-        std::string valid;
-        for (const auto& t : times) {
-            if (t.folder.filename() == sourceTime) from = &t;
-            valid += (valid.empty() ? "" : ", ") + t.folder.filename().string();
-        }
-        if (!from)
-            throw InputError(sourceCase.string() + ": no time folder '" + sourceTime + "' (valid: latestTime, " + valid +
-                             ")");
-    }
-    const io::TimeInfo info = io::readTimeInfo(from->folder, false);
+    const Dict controlDict = target.dictionary("control");
+    const Control control = readControl(controlDict);
+    controlDict.checkUnknown();
+    std::error_code ec;
+    if (!fs::is_directory(sourceCase, ec))
+        throw InputError(fs::absolute(sourceCase).string() +
+                         ": no such case (SOURCECASE is taken relative to the current directory, not to -case)");
+    const io::TimeEntry from = sourceFolder(sourceCase, io::listTimes(sourceCase), sourceTime);
+    const io::TimeInfo info = io::readTimeInfo(from.folder, false);
     if (info.application != "spinUpFlow" && info.application != "mapFields")
-        throw InputError(from->folder.string() + "/time.yaml: written by " + info.application +
+        throw InputError(from.folder.string() + "/time.yaml: written by " + info.application +
                          ", not spinUpFlow: mapFields maps a flow");
-    const double time = info.time, angle = std::stod(info.extra["paddleAngle"].as<std::string>());
+    const auto entry = [&](const char* key) {
+        if (!info.extra[key]) throw InputError(from.folder.string() + "/time.yaml: no " + key + " in its state");
+        return std::stod(info.extra[key].as<std::string>());
+    };
+    const double time = info.time, angle = entry("paddleAngle"), sourceRpm = entry("rpm");
+    // spinUpFlow must start from the folder written here.
     for (const auto& t : io::listTimes(target.root()))
         if (t.time >= time * (1 - 1e-12))
             throw InputError(t.folder.string() + ": the target already has time " + t.folder.filename().string() +
-                             ", at or after the source's " + from->folder.filename().string() +
+                             ", at or after the source's " + from.folder.filename().string() +
                              ", which spinUpFlow would start from instead: remove it (./Allclean) or map into a fresh case");
+    if (control.startFrom == StartFrom::firstTime && !io::listTimes(target.root()).empty())
+        controlDict.fail("startFrom", "spinUpFlow would start from the first time folder, not the mapped one: use "
+                                      "startFrom: latestTime");
+    if (control.startFrom == StartFrom::startTime && std::abs(control.startTime - time) > 1e-9 * std::max(1.0, time))
+        controlDict.fail("startFrom", "spinUpFlow would start from startTime " + exactText(control.startTime) +
+                                          ", not the mapped time " + exactText(time) + ": use startFrom: latestTime");
 
     std::vector<std::string> warnings;
     const FlowSetup setup = readFlowSetup(target, warnings);
+    if (setup.fluid.rpm != sourceRpm)
+        warnings.push_back("the source turned at " + exactText(sourceRpm) + " rpm, this case at " +
+                           exactText(setup.fluid.rpm) + " rpm: the flow starts from the other speed's");
+    if (control.spinUp.endTime <= time)
+        warnings.push_back("spinUp.endTime " + exactText(control.spinUp.endTime) + " s in system/control.yaml is not after the "
+                           "mapped time " + exactText(time) + " s: raise it for spinUpFlow to run on");
     for (const auto& w : warnings) Log::warning(w);
-    const io::ImageFields source = io::readImageData(from->folder / "U.pvti", {"U [m/s]", "p [Pa]"});
+    const io::ImageFields source =
+        io::readImageData(from.folder / "U.pvti", {{"U [m/s]", 3}, {"p [Pa]", 1}, {"solidFraction [-]", 1}});
     const auto& g = source.grid;
     const auto& n = setup.lattice.box.n;
-    o << std::setprecision(5) << "Source: " << from->folder.string() << " (time " << time << " s, paddle angle " << angle
-      << " rad), " << g.cells[0] << " x " << g.cells[1] << " x " << g.cells[2] << " cells of " << g.spacing * 1e3
-      << " mm\nTarget: " << n[0] << " x " << n[1] << " x " << n[2] << " cells of " << setup.units.dx * 1e3 << " mm, "
-      << setup.fluid.collision << ", " << (setup.fluid.doublePrecision ? "fp64" : "fp32") << "\n";
+    o << std::setprecision(5) << "Source: " << from.folder.string() << " (time " << time << " s, paddle angle " << angle
+      << " rad, " << sourceRpm << " rpm), " << g.cells[0] << " x " << g.cells[1] << " x " << g.cells[2] << " cells of "
+      << g.spacing * 1e3 << " mm\nTarget: " << n[0] << " x " << n[1] << " x " << n[2] << " cells of "
+      << setup.units.dx * 1e3 << " mm, " << setup.fluid.collision << ", " << (setup.fluid.doublePrecision ? "fp64" : "fp32")
+      << "\n";
+    if (dryRun) {
+        o << "\n-dry-run: nothing mapped, nothing written\n";
+        return;
+    }
 
     std::unique_ptr<VesselFlow> flow = makeVesselFlow(setup, comm);
-    // An even step near time / dt: the populations go in for that parity.
-    const long long step = 2 * std::llround(time / (2 * setup.units.dt));
+    const long long step = std::llround(time / setup.units.dt);
     flow->setSteps(step);
     flow->placePaddle(angle); // for the fields written (the liquid's share of each cell)
     const CellInterpolator at{g};
     const std::vector<float>& U = source.fields.at("U [m/s]");
     const std::vector<float>& p = source.fields.at("p [Pa]");
+    const std::vector<float>& eps = source.fields.at("solidFraction [-]");
     flow->setEquilibrium([&](const std::array<double, 3>& x) {
+        // The velocity over all 8 cells: in solid cells it is the solid's (0 in the walls, ω × r
+        // in the paddle), the no-slip value the liquid beside them takes; measured, weighting by
+        // the liquid share instead lost 19 % of the kinetic energy from 4 onto 2 mm. The pressure
+        // over the liquid share only: cells deep in the walls, never updated, hold the initial one.
         std::size_t cell[8];
-        double w[8];
+        double w[8], liquid[8], sum = 0;
         at.around(x, cell, w);
+        for (int k = 0; k < 8; ++k) sum += liquid[k] = w[k] * (1.0 - eps[cell[k]]);
         FlowSample s;
         for (int k = 0; k < 8; ++k) {
             for (int a = 0; a < 3; ++a) s.U[std::size_t(a)] += w[k] * U[3 * cell[k] + std::size_t(a)];
-            s.p += w[k] * p[cell[k]];
+            s.p += (sum > 1e-12 ? liquid[k] / sum : w[k]) * p[cell[k]];
         }
         return s;
     });
@@ -233,19 +286,14 @@ void mapFields(const Case& target, const fs::path& sourceCase, const std::string
     o << "Mapped at equilibrium: volume-mean kinetic energy " << means.kineticEnergy << " m2/s2\n";
 
     io::PvdCollection pvd = io::PvdCollection::loadOrCreate(target.root() / "spinUpFlow.pvd");
-    int rank = 0;
-    MPI_Comm_rank(comm, &rank);
     if (rank == 0) pvd.dropAfter(time);
     io::TimeInfo written;
     written.time = time;
     written.step = step;
     written.application = "mapFields";
-    written.input = fs::absolute(from->folder).lexically_normal().string();
+    written.input = fs::absolute(from.folder).lexically_normal().string();
     written.extra["developed"] = false;
-    // The developed-flow criterion starts afresh: the revolutions before say nothing of this lattice.
-    Criterion criterion;
-    criterion.revolution = (long long)std::floor(angle / (2 * std::numbers::pi));
-    written.extra["developedFlow"] = criterion.save();
+    written.extra["developedFlow"] = Criterion::startingAt(angle).save();
     writeFlowTime(target, setup, *flow, pvd, written, angle, comm);
 }
 
@@ -350,7 +398,7 @@ void runSpinUp(const Case& c, MPI_Comm comm, bool dryRun) {
                              " s: keep fluid.yaml's resolution and latticeTipVelocity to continue");
         if (keepDt > 0) {
             // The revolutions before the change say nothing about the flow at the new speed.
-            criterion.revolution = (long long)std::floor(angle / (2 * std::numbers::pi));
+            criterion = Criterion::startingAt(angle);
             o << "rpm changed to " << setup.fluid.rpm << ": keeping dt = " << u.dt
               << " s, the tip now moves at " << setup.fluid.latticeTipVelocity << " in lattice units\n";
         } else {
@@ -532,8 +580,9 @@ void runSpinUp(const Case& c, MPI_Comm comm, bool dryRun) {
               << powerNumber(meanTorque, omega, setup.fluid.density, diameter) << '\n';
             const bool ramping = setup.fluid.rampTime > 0 && t < setup.fluid.rampTime;
             const double tol = control.developedFlow.tolerance;
-            if (!ramping && criterion.hasLast && criterion.revolution >= control.developedFlow.minimumRevolutions &&
-                dE < tol && dT < tol) {
+            if (!ramping && criterion.hasLast &&
+                criterion.revolution - criterion.firstRevolution >= control.developedFlow.minimumRevolutions && dE < tol &&
+                dT < tol) {
                 developed = true;
                 o << "Flow developed after " << criterion.revolution << " revolutions (t = " << t
                   << " s): kinetic energy and torque changed by less than " << 100 * tol << " % over the last one\n";
@@ -541,7 +590,7 @@ void runSpinUp(const Case& c, MPI_Comm comm, bool dryRun) {
             }
             criterion.lastEnergy = energy;
             criterion.lastTorque = meanTorque;
-            criterion.hasLast = true;
+            criterion.hasLast = criterion.revolution > criterion.firstRevolution;
             criterion.sumEnergy = criterion.sumTorque = 0;
             criterion.energySamples = criterion.torqueSamples = 0;
         }

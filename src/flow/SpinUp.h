@@ -40,6 +40,6 @@ std::filesystem::path writeFlowTime(const Case& c, const FlowSetup& setup, const
 // target's lattice at equilibrium; any resolution, operator, precision or rank count. Writes the
 // target's time folder of the source's time and paddle angle, from which spinUpFlow continues.
 void mapFields(const Case& target, const std::filesystem::path& sourceCase, const std::string& sourceTime,
-               MPI_Comm comm);
+               MPI_Comm comm, bool dryRun = false);
 
 } // namespace tabletsim::flow

@@ -214,10 +214,12 @@ public:
 
     void setEquilibrium(const std::function<FlowSample(const std::array<double, 3>&)>& at) override {
         const double c = setup_.units.dx / setup_.units.dt, dx = local_.dx;
-        T f[lbm::D3Q19::q];
+        // Each cell's store writes slots of its own (at either parity): the cells are independent.
+#pragma omp parallel for collapse(2) schedule(static)
         for (int z = 0; z < local_.n[2]; ++z)
             for (int y = 0; y < local_.n[1]; ++y)
                 for (int x = 0; x < local_.n[0]; ++x) {
+                    T f[lbm::D3Q19::q];
                     const FlowSample s = at({local_.origin[0] + (x + 0.5) * dx, local_.origin[1] + (y + 0.5) * dx,
                                              local_.origin[2] + (z + 0.5) * dx});
                     // The inverse of toSi().

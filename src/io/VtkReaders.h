@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tabletsim::io {
@@ -15,11 +16,12 @@ namespace tabletsim::io {
 struct ImageFields {
     ImageGrid grid;
     std::map<std::string, std::vector<float>> fields;
-    std::map<std::string, int> components;
 };
 
-// Reads the named cell arrays of a .vti or .pvti. Throws tabletsim::Error naming the file when it
-// cannot be read, when its cells are not cubes, or when an array is missing (with those it has).
-ImageFields readImageData(const std::filesystem::path& file, const std::vector<std::string>& names);
+// Reads the named cell arrays, each with its number of components, of a .vti or .pvti (only
+// those: the others are not loaded). Throws tabletsim::Error naming the file when it or a piece
+// cannot be read, when its cells are not cubes, or when an array is missing (naming those it
+// has) or of another shape.
+ImageFields readImageData(const std::filesystem::path& file, const std::vector<std::pair<std::string, int>>& arrays);
 
 } // namespace tabletsim::io

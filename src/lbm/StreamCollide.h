@@ -207,9 +207,9 @@ template <class V>
     }
 }
 
-// One cell (V = T) or one set of lanes (V = Lanes<T>::type) through the whole update. Psm: some
-// lane has solid (ε > 0); lane sets wholly in the fluid take Psm = false, the same numbers bit for
-// bit (B = 0 adds nothing) without the solid term's arithmetic (solidLanes decides).
+// One cell (V = T) or one set of lanes (V = Lanes<T>::type) through the whole update. Psm: apply
+// the solid term; lane sets wholly in the fluid take Psm = false, the same numbers bit for bit
+// (B = 0 adds nothing) without its arithmetic (updateLanes decides).
 template <class V, class T, class Op, bool Les, bool Psm, bool Forced>
 [[gnu::always_inline]] inline void updateCell(Cell<V>& c, const StepConstants<T>& k, V epsilon, const V* us, V interior = V{}) {
     using P = D3Q19Pairs;

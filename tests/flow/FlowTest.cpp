@@ -102,7 +102,9 @@ TEST(RotatingPaddle, VolumeAtEveryAngleAndCloseToTheTurnedStl) {
 
 // Each step place() rewrites only the cells the blade covers now or did, skips those deep in it
 // at both angles, and re-marks the interior of the changed ones: after many small turns that must
-// be what placing the paddle afresh at the last angle gives, bit for bit.
+// be what placing the paddle afresh at the last angle gives, bit for bit — across 0, π/2 and π
+// (where the strip's direction changes sign), ending at π + 1e-10 (the strip then runs along
+// the rows), and after one large jump (mapFields places a paddle once at any angle).
 TEST(RotatingPaddle, TurningInSmallStepsEqualsPlacingAfresh) {
     const UspDimensions dims;
     const double dx = 0.6e-3; // the 4 mm blade 6.7 cells thick: some of it deep
@@ -111,32 +113,44 @@ TEST(RotatingPaddle, TurningInSmallStepsEqualsPlacingAfresh) {
     box.n = {136, 136, 40};
     box.origin = {-68 * dx, -68 * dx, dims.bladeClearance - 4 * dx};
     const TriangleMesh paddle = paddleMesh(dims);
-    RotatingPaddle turning(paddle, dims, box), fresh(paddle, dims, box);
-    std::vector<float> eps(box.cells(), 0.0f), epsFresh(box.cells(), 0.0f);
     // A wall through part of the annulus, so the static solid in it is kept too.
+    std::vector<float> wall(box.cells(), 0.0f);
     for (int z = 0; z < 6; ++z)
         for (int y = 0; y < box.n[1]; ++y)
-            for (int x = 0; x < box.n[0]; ++x) eps[box.index(x, y, z)] = epsFresh[box.index(x, y, z)] = z < 5 ? 1.0f : 0.3f;
-    std::vector<std::uint8_t> flags, flagsFresh;
-    double angle = 0.2;
-    turning.place(angle, eps, flags);
-    std::size_t deepest = 0;
-    for (int k = 0; k < 300; ++k) {
-        angle += 0.0015; // 0.1 cells a step at the blade's tip
-        turning.place(angle, eps, flags);
-        deepest = std::max(deepest, turning.deepCells());
+            for (int x = 0; x < box.n[0]; ++x) wall[box.index(x, y, z)] = z < 5 ? 1.0f : 0.3f;
+    const double pi = std::numbers::pi;
+    const std::vector<std::pair<double, int>> windows = {
+        {0.2, 300}, {-0.03, 40}, {pi / 2 - 0.03, 40}, {pi - 0.03 + 1e-10, 20}};
+    for (std::size_t w = 0; w <= windows.size(); ++w) {
+        std::vector<double> angles;
+        if (w < windows.size()) {
+            for (int k = 0; k <= windows[w].second; ++k) angles.push_back(windows[w].first + 0.0015 * k); // 0.1 cell a step at the tip
+        } else {
+            angles = {0.2, 2.5}; // a jump
+        }
+        RotatingPaddle turning(paddle, dims, box), fresh(paddle, dims, box);
+        std::vector<float> eps = wall, epsFresh = wall;
+        std::vector<std::uint8_t> flags, flagsFresh;
+        std::size_t deepest = 0;
+        for (const double a : angles) {
+            turning.place(a, eps, flags);
+            deepest = std::max(deepest, turning.deepCells());
+        }
+        fresh.place(angles.back(), epsFresh, flagsFresh);
+        std::size_t differentEps = 0, differentFlags = 0;
+        for (std::size_t c = 0; c < eps.size(); ++c) {
+            differentEps += eps[c] != epsFresh[c];
+            differentFlags += flags[c] != flagsFresh[c];
+        }
+        std::printf("from %.10f rad, %zu placings to %.10f: covered %zu cells, at most %zu of them deep (skipped)\n",
+                    angles.front(), angles.size(), angles.back(), turning.cells().size(), deepest);
+        if (w == 0) {
+            EXPECT_GT(deepest, turning.cells().size() / 10); // the skip is exercised
+        }
+        EXPECT_EQ(differentEps, 0u) << angles.back();
+        EXPECT_EQ(differentFlags, 0u) << angles.back();
+        EXPECT_EQ(turning.cells(), fresh.cells()) << angles.back();
     }
-    fresh.place(angle, epsFresh, flagsFresh);
-    std::size_t differentEps = 0, differentFlags = 0;
-    for (std::size_t c = 0; c < eps.size(); ++c) {
-        differentEps += eps[c] != epsFresh[c];
-        differentFlags += flags[c] != flagsFresh[c];
-    }
-    std::printf("covered %zu cells, %zu of them deep (skipped)\n", turning.cells().size(), deepest);
-    EXPECT_GT(deepest, turning.cells().size() / 10); // the skip is exercised
-    EXPECT_EQ(differentEps, 0u);
-    EXPECT_EQ(differentFlags, 0u);
-    EXPECT_EQ(turning.cells(), fresh.cells());
 }
 
 TEST(Slabs, SplitCoversEveryLayerOnceAndRefusesTooThinSlabs) {

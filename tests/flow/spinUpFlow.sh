@@ -127,9 +127,10 @@ cd .. || exit 1
 # mapFields: one case's flow onto another's lattice. Onto the same lattice, from 2 ranks onto 1,
 # it gives the source's velocities to fp32 rounding (bound 1e-6 m/s; measured 1.5e-8 at 2 mm) and
 # its time and paddle angle; spinUpFlow continues from the mapped folder. Onto a lattice twice as
-# fine the kinetic energy stays within 15 % of the source's (measured: see the log line; the
-# walls and blade move by part of a coarse cell). A second mapping into the same case, and an
-# unknown -sourceTime, are refused by name; neither writes anything.
+# fine the kinetic energy stays within 15 % of the source's (measured 0.96 of it; the walls and
+# blade move by part of a coarse cell), and an endTime not after the mapped time is warned of. A
+# second mapping into the same case, and an unknown -sourceTime, are refused by name; neither
+# writes anything, nor does -dry-run.
 cp -r base m1
 sed -i "s/endTime: 0.2/endTime: 0.3/" m1/system/control.yaml
 mapFields -case m1 r2 > m1/log.mapFields 2>&1 || { cat m1/log.mapFields; fail "mapFields"; }
@@ -149,6 +150,10 @@ ke() { sed -n 's/.*kinetic energy \([0-9.e+-]*\) m2\/s2.*/\1/p' "$1/log.mapField
 echo "mapped kinetic energy: same lattice $(ke m1), twice as fine $(ke m2) m2/s2"
 awk -v a="$(ke m1)" -v b="$(ke m2)" 'BEGIN { exit !(a > 0 && b / a > 0.85 && b / a < 1.15) }' ||
     fail "the kinetic energy mapped onto 2 mm is not within 15 % of the source's"
+grep -q "raise it for spinUpFlow to run on" m2/log.mapFields || fail "no warning of an endTime at the mapped time"
+cp -r base m3
+mapFields -case m3 r2 -dry-run > m3/log.dryRun 2>&1 || { cat m3/log.dryRun; fail "mapFields -dry-run"; }
+ls -d m3/0* 2>/dev/null && fail "mapFields -dry-run wrote a time folder"
 before=$(ls m2 | sort)
 mapFields -case m2 r2 > m2/log.again 2>&1 && fail "a second mapping into m2 was not refused"
 grep -q "remove it" m2/log.again || { cat m2/log.again; fail "the refusal does not say what to do"; }
