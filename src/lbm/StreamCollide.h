@@ -195,11 +195,24 @@ struct StepConstants {
     T spinOmega, spinAxis[2]; // SolidField::spin
 };
 
-// Whether any lane of v is non-zero (v itself for a scalar).
+// Whether any lane of v is non-zero (v itself for a scalar). One compare into a mask where the
+// lanes allow it: GCC turns the loop into a scalar compare per lane (96 in the PSM kernel).
 template <class V>
 [[gnu::always_inline]] inline bool anyLane(const V& v) {
     if constexpr (std::is_arithmetic_v<V>) {
         return v != V(0);
+#if defined(__AVX512F__)
+    } else if constexpr (sizeof(V) == 64 && std::is_same_v<typename ScalarOf<V>::type, float>) {
+        return __builtin_ia32_cmpps512_mask(__v16sf(v), __v16sf{}, _CMP_NEQ_UQ, __mmask16(-1), _MM_FROUND_CUR_DIRECTION) != 0;
+    } else if constexpr (sizeof(V) == 64 && std::is_same_v<typename ScalarOf<V>::type, double>) {
+        return __builtin_ia32_cmppd512_mask(__v8df(v), __v8df{}, _CMP_NEQ_UQ, __mmask8(-1), _MM_FROUND_CUR_DIRECTION) != 0;
+#endif
+#if defined(__AVX__)
+    } else if constexpr (sizeof(V) == 32 && std::is_same_v<typename ScalarOf<V>::type, float>) {
+        return _mm256_movemask_ps(_mm256_cmp_ps(__m256(v), _mm256_setzero_ps(), _CMP_NEQ_UQ)) != 0;
+    } else if constexpr (sizeof(V) == 32 && std::is_same_v<typename ScalarOf<V>::type, double>) {
+        return _mm256_movemask_pd(_mm256_cmp_pd(__m256d(v), _mm256_setzero_pd(), _CMP_NEQ_UQ)) != 0;
+#endif
     } else {
         bool any = false;
         for (int l = 0; l < int(sizeof(V) / sizeof(v[0])); ++l) any |= v[l] != 0;
