@@ -6,16 +6,16 @@ format: 1
 cpu: AMD EPYC (2-core VM, the project's CI machine)
 threads: 2
 measured: "2026-12-15, docs/performance.md"
-# tutorials/quickstart's spin-up: 1 mm, 112 x 112 x 134 cells, 4681 steps in 56.8 s of wall
-# time (set-up and two time folders included); the full lbmThroughput vessel line gave 174.
-vessel: 138.0
-# lbmThroughput full run (304^3 box), 2 cores.
+# tutorials/quickstart's spin-up: 1 mm, 112 x 112 x 134 cells, 4681 steps in 45.8 s of wall
+# time (set-up and two time folders included); the full lbmThroughput vessel line gave 247.
+vessel: 172.0
+# lbmThroughput full run (304^3 box), 2 cores, 2026-12-15 05:12.
 box:
-  bgk fp32: 325.0
-  trt fp32: 289.5
-  regularized fp32: 304.4
-  trt+les fp32: 259.2
-  bgk fp64: 208.5
-  trt fp64: 187.1
-  regularized fp64: 177.2
-  trt+les fp64: 143.1
+  bgk fp32: 331.6
+  trt fp32: 325.4
+  regularized fp32: 356.3
+  trt+les fp32: 286.6
+  bgk fp64: 208.9
+  trt fp64: 200.9
+  regularized fp64: 195.0
+  trt+les fp64: 166.5
