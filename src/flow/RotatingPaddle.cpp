@@ -134,9 +134,11 @@ RotatingPaddle::RotatingPaddle(const TriangleMesh& paddle, const UspDimensions& 
     stripWidth_ = (tableNodes_[1] - 1) * h_;   // the table's extent across the blade
 }
 
-float RotatingPaddle::blade(double x, double y, double z, double c, double s) const {
-    // Into the paddle's frame: turn back by the angle.
-    const double p[3] = {c * x + s * y, -s * x + c * y, z};
+std::array<double, 3> RotatingPaddle::frame(double x, double y, double z, double c, double s) {
+    return {c * x + s * y, -s * x + c * y, z}; // turned back by the angle
+}
+
+float RotatingPaddle::blade(const std::array<double, 3>& p) const {
     int i[3];
     double t[3];
     // Across the blade (y) first: most of the annulus lies outside its thin strip.
@@ -178,8 +180,7 @@ std::array<int, 2> RotatingPaddle::stripOf(const AnnulusRow& row, double c, doub
     return {begin, std::max(begin, end)};
 }
 
-bool RotatingPaddle::deepAt(double x, double y, double c, double s, double z) const {
-    const double p[3] = {c * x + s * y, -s * x + c * y, z};
+bool RotatingPaddle::deepAt(const std::array<double, 3>& p) const {
     std::size_t node = 0, stride = 1;
     for (int a = 0; a < 3; ++a) {
         const int i = int(std::floor((p[a] - tableOrigin_[a]) * inverseH_));
@@ -230,19 +231,20 @@ void RotatingPaddle::place(double angle, std::vector<float>& fraction, std::vect
         for (int i = range[0]; i < range[1]; ++i) {
             const std::size_t k = row.first + std::size_t(i);
             const float px = float(box_.origin[0] + (row.x0 + i + 0.5) * box_.dx);
-            const double across = -s * px + c * row.y - tableOrigin_[1];
+            const std::array<double, 3> p = frame(px, row.y, row.z, c, s);
+            const double across = p[1] - tableOrigin_[1];
             if (!covered_[k] && (across < 0 || across > stripWidth_)) {
                 changed_[k] = 0;
                 continue;
             }
             // Deep in the blade now and last step: ε = 1, turning, interior, all as they are
             // (most of the blade's cells at fine resolution).
-            const bool deep = !row.face && deepAt(px, row.y, c, s, row.z);
+            const bool deep = !row.face && deepAt(p);
             if (deep && covered_[k] == 2) {
                 changed_[k] = 0;
                 continue;
             }
-            const float e = blade(px, row.y, row.z, c, s);
+            const float e = blade(p);
             const bool now = e > 0.0f;
             changed_[k] = now || covered_[k];
             if (changed_[k]) {

@@ -41,7 +41,10 @@ public:
     std::size_t deepCells() const { return std::size_t(std::count(covered_.begin(), covered_.end(), char(2))); }
 
 private:
-    float blade(double x, double y, double z, double c, double s) const;
+    // A cell centre (SI) in the paddle's frame at the angle of cosine c, sine s.
+    static std::array<double, 3> frame(double x, double y, double z, double c, double s);
+    // ε of the blade table and whether deep (deep_), at a point of the paddle's frame.
+    float blade(const std::array<double, 3>& p) const;
 
     // The annulus cells of one x row of the box: annulus_[first …] at x = x0 …, centre y and z (SI);
     // face: the row lies in the box's first or last layer, where markSolidInterior's neighbours
@@ -75,7 +78,7 @@ private:
     // Per table node: whether a cell whose centre lies in the node's fine cell is deep in the
     // paddle — it and its 18 neighbours have ε = 1 by the table, so its interior bit is set.
     std::vector<bool> deep_;
-    bool deepAt(double x, double y, double c, double s, double z) const;
+    bool deepAt(const std::array<double, 3>& p) const;
     std::vector<std::size_t> cells_;
     // Per annulus cell, this step: covered_ (1; 2: and deep), changed_; and the cells whose
     // interior to re-mark (kept: no allocation per step).

@@ -142,6 +142,12 @@ std::vector<std::string> cylindricalColumns(const std::string& prefix) {
             prefix + "p [Pa]"};
 }
 
+// A number spinUpFlow keeps in time.yaml's state (written with exactText).
+double stateNumber(const io::TimeInfo& info, const fs::path& folder, const char* key) {
+    if (!info.extra[key]) throw InputError(folder.string() + "/time.yaml: no " + key + " in its state");
+    return std::stod(info.extra[key].as<std::string>());
+}
+
 // The flow runs on z slabs, one per rank, as decompose.yaml says.
 void checkDecomposition(const Case& c, int ranks) {
     const Dict decompose = c.dictionary("decompose");
@@ -217,18 +223,16 @@ void mapFields(const Case& target, const fs::path& sourceCase, const std::string
     if (info.application != "spinUpFlow" && info.application != "mapFields")
         throw InputError(from.folder.string() + "/time.yaml: written by " + info.application +
                          ", not spinUpFlow: mapFields maps a flow");
-    const auto entry = [&](const char* key) {
-        if (!info.extra[key]) throw InputError(from.folder.string() + "/time.yaml: no " + key + " in its state");
-        return std::stod(info.extra[key].as<std::string>());
-    };
-    const double time = info.time, angle = entry("paddleAngle"), sourceRpm = entry("rpm");
+    const double time = info.time, angle = stateNumber(info, from.folder, "paddleAngle"),
+                 sourceRpm = stateNumber(info, from.folder, "rpm");
     // spinUpFlow must start from the folder written here.
-    for (const auto& t : io::listTimes(target.root()))
+    const std::vector<io::TimeEntry> targetTimes = io::listTimes(target.root());
+    for (const auto& t : targetTimes)
         if (t.time >= time * (1 - 1e-12))
             throw InputError(t.folder.string() + ": the target already has time " + t.folder.filename().string() +
                              ", at or after the source's " + from.folder.filename().string() +
                              ", which spinUpFlow would start from instead: remove it (./Allclean) or map into a fresh case");
-    if (control.startFrom == StartFrom::firstTime && !io::listTimes(target.root()).empty())
+    if (control.startFrom == StartFrom::firstTime && !targetTimes.empty())
         controlDict.fail("startFrom", "spinUpFlow would start from the first time folder, not the mapped one: use "
                                       "startFrom: latestTime");
     if (control.startFrom == StartFrom::startTime && std::abs(control.startTime - time) > 1e-9 * std::max(1.0, time))
@@ -366,7 +370,7 @@ void runSpinUp(const Case& c, MPI_Comm comm, bool dryRun) {
             throw InputError(from->folder.string() + " was written by " + std::to_string(writtenRanks) +
                              " ranks: continue with numberOfRanks " + std::to_string(writtenRanks) +
                              " in system/decompose.yaml, or start from rest (startFrom: firstTime, no time folders)");
-        const double writtenRpm = std::stod(info->extra["rpm"].as<std::string>());
+        const double writtenRpm = stateNumber(*info, from->folder, "rpm");
         if (writtenRpm != lbm::readFluidSettings(c.dictionary("fluid")).rpm) keepDt = info->dt;
     }
     std::vector<std::string> warnings;
@@ -391,7 +395,7 @@ void runSpinUp(const Case& c, MPI_Comm comm, bool dryRun) {
         const YAML::Node& st = info->extra;
         startTime = info->time;
         startStep = info->step;
-        angle = std::stod(st["paddleAngle"].as<std::string>());
+        angle = stateNumber(*info, from->folder, "paddleAngle");
         if (std::abs(info->dt - u.dt) > 1e-12 * u.dt)
             throw InputError(from->folder.string() + ": written with dt = " + exactText(info->dt) +
                              " s, this case has " + exactText(u.dt) +
