@@ -202,7 +202,25 @@ const io::TimeEntry& sourceFolder(const fs::path& sourceCase, const std::vector<
                      "' (valid: latestTime, " + valid + ")");
 }
 
+// How far the lattice density may stray from ρ₀ before spinUpFlow stops: the weakly
+// compressible flow the LBM models holds for |ρ/ρ₀ − 1| ≪ 1. Measured here (docs/stability.md):
+// a healthy developed flow at Ma 0.17 stays within 0.05 (the start-up from rest within …); the
+// paddle's shaft face, when its covered cells drained (before the fix in lbm::updateCell),
+// passed 0.2 two revolutions before the NaN.
+constexpr double densityLimit = 0.2;
+
 } // namespace
+
+void checkDensity(const FlowMeans& m, double t, long long step, const lbm::FluidSettings& fluid) {
+    if (std::abs(m.extremeDensity - 1.0) <= densityLimit) return;
+    char where[160];
+    std::snprintf(where, sizeof where, "rho/rho0 = %.3g at (%.4g, %.4g, %.4g) m (solid fraction %.2f)",
+                  m.extremeDensity, m.extremeAt[0], m.extremeAt[1], m.extremeAt[2], m.extremeSolidFraction);
+    throw Error("the flow left the weakly compressible range by t = " + timeName(t) + " s (step " +
+                std::to_string(step) + "): " + where + ", outside 1 +/- " + exactText(densityLimit) +
+                "; in system/fluid.yaml lower latticeTipVelocity (now " + exactText(fluid.latticeTipVelocity) +
+                ") or choose collision.type: regularized; the run continues from its last time folder");
+}
 
 void mapFields(const Case& target, const fs::path& sourceCase, const std::string& sourceTime, MPI_Comm comm,
                bool dryRun) {
@@ -495,6 +513,7 @@ void runSpinUp(const Case& c, MPI_Comm comm, bool dryRun) {
 
     TimeLoop loop(startTime, startStep, u.dt, control.spinUp, control, flow->cells());
     bool developed = false;
+    double densityDeviation = 0; // the largest |ρ/ρ₀ − 1| sampled this revolution (logged)
     while (loop.run()) {
         const double t = loop.time(), tBefore = t - u.dt;
         const double omega = paddleOmega(setup.fluid, tBefore);
@@ -518,6 +537,8 @@ void runSpinUp(const Case& c, MPI_Comm comm, bool dryRun) {
                             "): the lattice is outside what " + setup.fluid.collision +
                             " can run; in system/fluid.yaml choose collision.type: regularized and les: {type: "
                             "smagorinsky}, or lower latticeTipVelocity");
+            checkDensity(m, t, step, setup.fluid);
+            densityDeviation = std::max(densityDeviation, std::abs(m.extremeDensity - 1.0));
             criterion.sumEnergy += m.kineticEnergy;
             ++criterion.energySamples;
             if (torqueCsv)
@@ -581,7 +602,9 @@ void runSpinUp(const Case& c, MPI_Comm comm, bool dryRun) {
                                    powerNumber(meanTorque, omega, setup.fluid.density, diameter), dE, dT});
             o << "Revolution " << criterion.revolution << ": mean kinetic energy " << energy << " m2/s2 ("
               << 100 * dE << " % change), torque " << meanTorque << " N m (" << 100 * dT << " %), Np "
-              << powerNumber(meanTorque, omega, setup.fluid.density, diameter) << '\n';
+              << powerNumber(meanTorque, omega, setup.fluid.density, diameter) << ", |rho/rho0 - 1| <= "
+              << densityDeviation << '\n';
+            densityDeviation = 0;
             const bool ramping = setup.fluid.rampTime > 0 && t < setup.fluid.rampTime;
             const double tol = control.developedFlow.tolerance;
             if (!ramping && criterion.hasLast &&

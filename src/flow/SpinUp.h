@@ -28,6 +28,11 @@ double powerNumber(double torque, double omega, double density, double diameter)
 
 void runSpinUp(const Case& c, MPI_Comm comm, bool dryRun);
 
+// Throws, naming where and what to change, when the lattice density furthest from ρ₀ (m) has
+// left the weakly compressible range, before the run turns into NaN (its time folders so far
+// are whole); t and step: when it was measured.
+void checkDensity(const FlowMeans& m, double t, long long step, const lbm::FluidSettings& fluid);
+
 // Writes time folder info.time of case c (collective): every rank's restart state, U, p and ε
 // for ParaView, the paddle at `angle`; then time.yaml (info, with dt and the flow's own entries:
 // paddleAngle, omega, rpm, ranks, precision) and the two entries of spinUpFlow.pvd. Returns the

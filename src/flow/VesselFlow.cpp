@@ -79,20 +79,34 @@ public:
     FlowMeans means() const override {
         double ke = 0, volume = 0, mass = 0;
         const int nx = local_.n[0], ny = local_.n[1];
-#pragma omp parallel for collapse(2) reduction(+ : ke, volume, mass) schedule(static)
-        for (int z = 1; z <= slab_.count; ++z)
-            for (int y = 0; y < ny; ++y) {
-                const auto row = field_.arrivingRow(y, z);
-                const float* eps = fraction_.data() + local_.index(0, y, z);
-                for (int x = 0; x < nx; ++x) {
-                    double rho, j[3];
-                    row.moments(x, rho, j);
-                    const double w = 1.0 - eps[x];
-                    ke += w * 0.5 * (j[0] * j[0] + j[1] * j[1] + j[2] * j[2]) / (rho * rho);
-                    volume += w;
-                    mass += rho;
+        // The density furthest from 1, per thread, then across threads and ranks.
+        struct Extreme {
+            double deviation = -1;
+            std::size_t cell = 0;
+        } extreme;
+#pragma omp parallel reduction(+ : ke, volume, mass)
+        {
+            Extreme mine;
+#pragma omp for collapse(2) schedule(static) nowait
+            for (int z = 1; z <= slab_.count; ++z)
+                for (int y = 0; y < ny; ++y) {
+                    const auto row = field_.arrivingRow(y, z);
+                    const float* eps = fraction_.data() + local_.index(0, y, z);
+                    for (int x = 0; x < nx; ++x) {
+                        double rho, j[3];
+                        row.moments(x, rho, j);
+                        const double w = 1.0 - eps[x];
+                        ke += w * 0.5 * (j[0] * j[0] + j[1] * j[1] + j[2] * j[2]) / (rho * rho);
+                        volume += w;
+                        mass += rho;
+                        // NaN counts as furthest.
+                        const double d = std::isnan(rho) ? INFINITY : std::abs(rho - 1.0);
+                        if (d > mine.deviation) mine = {d, local_.index(x, y, z)};
+                    }
                 }
-            }
+#pragma omp critical
+            if (mine.deviation > extreme.deviation) extreme = mine;
+        }
         double in[3] = {ke, volume, mass}, out[3];
         MPI_Allreduce(in, out, 3, MPI_DOUBLE, MPI_SUM, comm_);
         const double c = setup_.units.dx / setup_.units.dt;
@@ -100,6 +114,27 @@ public:
         m.kineticEnergy = out[1] > 0 ? out[0] / out[1] * c * c : 0.0;
         m.liquidVolume = out[1] * std::pow(setup_.units.dx, 3);
         m.mass = out[2];
+        struct {
+            double deviation;
+            int rank;
+        } mine{extreme.deviation, 0}, worst{};
+        MPI_Comm_rank(comm_, &mine.rank);
+        MPI_Allreduce(&mine, &worst, 1, MPI_DOUBLE_INT, MPI_MAXLOC, comm_);
+        double where[5] = {0, 0, 0, 0, 0};
+        if (mine.rank == worst.rank) {
+            const std::size_t cell = extreme.cell, nxy = std::size_t(nx) * std::size_t(ny);
+            const int x = int(cell % std::size_t(nx)), y = int(cell / std::size_t(nx) % std::size_t(ny)),
+                      z = int(cell / nxy);
+            double rho, j[3];
+            field_.arrivingRow(y, z).moments(x, rho, j);
+            where[0] = rho;
+            for (int a = 0; a < 3; ++a) where[1 + a] = local_.origin[a] + ((a == 0 ? x : a == 1 ? y : z) + 0.5) * local_.dx;
+            where[4] = fraction_[cell];
+        }
+        MPI_Bcast(where, 5, MPI_DOUBLE, worst.rank, comm_);
+        m.extremeDensity = where[0];
+        m.extremeAt = {where[1], where[2], where[3]};
+        m.extremeSolidFraction = where[4];
         return m;
     }
 

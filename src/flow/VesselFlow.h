@@ -39,6 +39,11 @@ struct FlowMeans {
     double kineticEnergy = 0; // ½|U|², m²/s²
     double liquidVolume = 0;  // m³ (Σ (1 − ε) dx³)
     double mass = 0;          // lattice mass Σρ over every cell, for drift checks
+    // The lattice density ρ/ρ₀ furthest from 1 in any cell, where (m) and the cell's ε: the
+    // weakly compressible flow the LBM models needs |ρ/ρ₀ − 1| ≪ 1 (spinUpFlow watches it).
+    double extremeDensity = 1;
+    std::array<double, 3> extremeAt{0, 0, 0};
+    double extremeSolidFraction = 0;
 };
 
 class VesselFlow {

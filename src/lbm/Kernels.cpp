@@ -25,6 +25,14 @@ KernelFunction<T> withSwitches(const KernelChoice& c) {
 
 } // namespace
 
+double SolidField::relaxationAt(std::size_t c, int x, int y) const {
+    if (interiorAt(c)) return coveredRelaxation;
+    if (fraction[c] < 1.0f) return 0;
+    double u[3];
+    velocityAt(c, x, y, u);
+    return u[0] != 0 || u[1] != 0 || u[2] != 0 ? coveredRelaxation : 0;
+}
+
 template <class T>
 KernelFunction<T> selectKernel(const KernelChoice& c) {
     // A new operator is one header in collision/ and one line here (and in collisionModels()).

@@ -38,7 +38,7 @@ SolidLoad psmLoad(const FlowField<T>& f, const std::vector<std::size_t>& cells, 
         double us[3];
         solid.velocityAt(c, x, y, us);
         const double B = detail::solidWeight(double(solid.fraction[c]), omega0);
-        const double keep = 1.0 - omega0 * (solid.interiorAt(c) ? 1.0 : 0.0);
+        const double keep = 1.0 - solid.relaxationAt(c, x, y);
         double dp[3] = {0, 0, 0};
         for (int i = 0; i < L::q; ++i) {
             const int o = L::opposite(i);

@@ -22,6 +22,13 @@ enum SolidFlag : std::uint8_t {
     solidTurning = 2,  // the cell's solid turns with SolidField::spin
 };
 
+// How much of the bounced non-equilibrium part a wholly covered cell of a moving solid (or an
+// interior cell) relaxes each step (updateCell). Measured (docs/stability.md): 0 let the
+// paddle's shaft face drain at 0.5 mm; ½ damps a chain of such cells nearly as fast as 1 (its
+// slowest non-conserved mode 0.92 against 0.90 a step) and keeps the rotating cylinder's wall
+// where it was (profile error 1.2 % against 1.4 % undamped and 1.7 % with 1).
+constexpr double coveredRelaxation = 0.5;
+
 // Solid volume fraction ε ∈ [0, 1] per cell and the solid's velocity (lattice units), for the
 // partially saturated cells method (Noble & Torczynski 1998).
 struct SolidField {
@@ -49,6 +56,10 @@ struct SolidField {
         }
     }
     bool interiorAt(std::size_t c) const { return flags && (flags[c] & solidInterior); }
+    // The share of the bounced non-equilibrium part a cell's solid term relaxes (see
+    // updateCell): coveredRelaxation in interior cells and wholly covered cells of a moving
+    // solid, else 0.
+    double relaxationAt(std::size_t c, int x, int y) const;
 };
 
 // The solidInterior bit of a solid-fraction field on a periodic box (x fastest), other bits 0.
@@ -224,7 +235,7 @@ template <class V>
 // the solid term; lane sets wholly in the fluid take Psm = false, the same numbers bit for bit
 // (B = 0 adds nothing) without its arithmetic (updateLanes decides).
 template <class V, class T, class Op, bool Les, bool Psm, bool Forced>
-[[gnu::always_inline]] inline void updateCell(Cell<V>& c, const StepConstants<T>& k, V epsilon, const V* us, V interior = V{}) {
+[[gnu::always_inline]] inline void updateCell(Cell<V>& c, const StepConstants<T>& k, V epsilon, const V* us, V relax = V{}) {
     using P = D3Q19Pairs;
     V B{};
     if constexpr (Psm) B = epsilon * k.solidTau / ((T(1) - epsilon) + k.solidTau);
@@ -258,12 +269,18 @@ template <class V, class T, class Op, bool Les, bool Psm, bool Forced>
     if constexpr (Psm) {
         // Ω^S_i = [f_{-i} − f^eq_{-i}(ρ, u)] − [f_i − f^eq_i(ρ, u_s)]: the non-equilibrium
         // bounce-back that moves the fluid in the cell with the solid.
-        // Inside a solid nothing relaxes the bounced non-equilibrium part, and a moving solid
-        // (the paddle) feeds it every step until it blows up (measured: rotating cylinder, NaN
-        // after ~2000 steps). There it is relaxed at the fluid's rate. Cells next to the fluid
-        // keep Noble & Torczynski's form: damping them too moved the wall (PSM Poiseuille
-        // error 0.38 % → 1.5 % at H = 32).
-        const V keep = T(1) - k.omega0 * interior;
+        // Where B = 1 nothing relaxes that bounced part: between wholly covered cells it
+        // travels undamped (a 1D chain of them has 10 neutral modes of 24), and a moving solid
+        // feeds those modes until they blow up — measured: a rotating cylinder's interior (NaN
+        // after ~2000 steps), and the paddle's shaft face at 0.5 mm, whose first covered layer
+        // drained to ρ → 0 in a checkerboard over 14 revolutions (docs/stability.md). Interior
+        // cells and wholly covered cells of a moving solid (relax > 0) therefore relax the
+        // share coveredRelaxation of that part towards the solid's equilibrium f^eq(ρ, u_s)
+        // (every mode but mass decays; relaxing at the fluid's rate, as before, left the
+        // slowest at 0.995 a step as ω₀ → 2).
+        // Resting walls' cells next to the fluid keep Noble & Torczynski's form: damping them
+        // moved the wall (PSM Poiseuille error 0.38 % → 1.5 % at H = 32).
+        const V keep = T(1) - relax;
         V solid[D3Q19::q];
         if (us) {
             V solidRest, solidEven[P::n], solidOdd[P::n];
@@ -306,13 +323,14 @@ struct Row {
     T spinY; // −ω (y + ½ − axis y): the turning solid's u_x in this row
 };
 
-// The interior flag and the solid velocity of the lanes at r.flags + x … (V = T: one cell),
-// whose cells' x coordinates are xs: the velocity stored, or the spin's where a cell is flagged
-// turning. False: no solid velocity in this row (at rest).
+// The interior flag, the solid velocity and whether the solid moves (1 or 0) of the lanes at
+// r.flags + x … (V = T: one cell), whose cells' x coordinates are xs: the velocity stored, or
+// the spin's where a cell is flagged turning. False: no solid velocity in this row (at rest).
 template <class V, class T>
 [[gnu::always_inline]] inline bool solidLanes(const Row<T>& r, int x, const V& xs, const StepConstants<T>& k,
-                                              V& inside, V us[3]) {
+                                              V& inside, V us[3], V& moves) {
     inside = V{};
+    moves = V{};
     V turning{};
     if (r.flags) {
         inside = flagLanes<V, T>(r.flags + x, solidInterior);
@@ -320,12 +338,14 @@ template <class V, class T>
     }
     if (r.vel[0]) {
         for (int a = 0; a < 3; ++a) us[a] = r.vel[a] ? fromFloats<V, T>(r.vel[a] + x) : V{};
+        moves = us[0] * us[0] + us[1] * us[1] + us[2] * us[2] > T(0) ? V{} + T(1) : V{};
         return true;
     }
     if (!r.flags || !anyLane(turning)) return false; // at rest (walls)
     us[0] = turning * r.spinY;
     us[1] = turning * (k.spinOmega * ((xs + T(0.5)) - k.spinAxis[0]));
     us[2] = V{};
+    moves = turning;
     return true;
 }
 
@@ -338,9 +358,11 @@ template <class V, class T, class Op, bool Les, bool Psm, bool Forced>
     if constexpr (Psm) {
         const V eps = fromFloats<V, T>(r.eps + x);
         if (anyLane(eps)) {
-            V inside, us[3];
-            const bool moving = solidLanes<V, T>(r, x, xs, k, inside, us);
-            updateCell<V, T, Op, Les, true, Forced>(c, k, eps, moving ? us : nullptr, inside);
+            V inside, us[3], moves;
+            const bool moving = solidLanes<V, T>(r, x, xs, k, inside, us, moves);
+            // Interior cells, and wholly covered cells of a moving solid (SolidField::relaxationAt).
+            const V relax = inside + moves > T(0) ? (eps >= T(1) ? V{} + T(coveredRelaxation) : V{}) : V{};
+            updateCell<V, T, Op, Les, true, Forced>(c, k, eps, moving ? us : nullptr, relax);
             return;
         }
     }

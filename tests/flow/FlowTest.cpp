@@ -27,6 +27,26 @@ public:
 };
 const auto* const mpi = ::testing::AddGlobalTestEnvironment(new MpiEnvironment);
 
+// The USP vessel at 4 mm cells, 50 rpm, water at 37 °C, the operator named with Smagorinsky LES.
+FlowSetup vesselAt4mm(const std::string& collision, bool fp64) {
+    FlowSetup s;
+    s.fluid.mediumName = "water37C";
+    s.fluid.density = 993.3;
+    s.fluid.kinematicViscosity = 6.97e-7;
+    s.fluid.rpm = 50;
+    s.fluid.dx = 4e-3;
+    s.fluid.latticeTipVelocity = 0.1;
+    s.fluid.collision = collision;
+    s.fluid.les = true;
+    s.fluid.smagorinskyConstant = 0.14;
+    s.fluid.doublePrecision = fp64;
+    s.units = lbm::latticeUnits(s.fluid, s.dims.vesselDiameter, 0.5 * s.dims.topChord);
+    s.lattice = vesselLattice(s.dims, s.units.dx);
+    s.vessel = vesselMesh(s.dims);
+    s.paddle = paddleMesh(s.dims);
+    return s;
+}
+
 } // namespace
 
 TEST(VesselLattice, SurfaceOnACellFaceAndASolidLayerBelowAndAround) {
@@ -179,22 +199,8 @@ TEST(Slabs, SplitCoversEveryLayerOnceAndRefusesTooThinSlabs) {
 // to be reported. A moving PSM solid does not conserve the lattice mass exactly: cells it leaves
 // and enters change their share of fluid.
 TEST(VesselFlow, MassWithThePaddleTurning) {
-    FlowSetup s;
-    s.fluid.mediumName = "water37C";
-    s.fluid.density = 993.3;
-    s.fluid.kinematicViscosity = 6.97e-7;
-    s.fluid.rpm = 50;
-    s.fluid.dx = 4e-3;
-    s.fluid.latticeTipVelocity = 0.1;
-    s.fluid.collision = "regularized";
-    s.fluid.les = true;
-    s.fluid.smagorinskyConstant = 0.14;
     for (const bool fp64 : {true, false}) {
-        s.fluid.doublePrecision = fp64;
-        s.units = lbm::latticeUnits(s.fluid, s.dims.vesselDiameter, 0.5 * s.dims.topChord);
-        s.lattice = vesselLattice(s.dims, s.units.dx);
-        s.vessel = vesselMesh(s.dims);
-        s.paddle = paddleMesh(s.dims);
+        const FlowSetup s = vesselAt4mm("regularized", fp64);
         auto flow = makeVesselFlow(s, MPI_COMM_WORLD);
         const double m0 = flow->means().mass;
         const double omega = paddleOmega(s.fluid, 1.0);
@@ -213,4 +219,40 @@ TEST(VesselFlow, MassWithThePaddleTurning) {
         EXPECT_GT(m.kineticEnergy, 0.0);
         EXPECT_LT(std::abs(drift), 1e-3); // reported; the bound only catches a leak
     }
+}
+
+TEST(VesselFlow, DensityWatchFindsTheCellFurthestFromRho0AndStopsTheRun) {
+    const FlowSetup s = vesselAt4mm("trt", false);
+    auto flow = makeVesselFlow(s, MPI_COMM_WORLD);
+    // p = (ρ/ρ₀ − 1) c_s² ρ_f (dx/dt)²: one cell (of the fluid, beside the blade) at ρ/ρ₀ = `rho`.
+    const double c = s.units.dx / s.units.dt, pPerRho = s.fluid.density * c * c / 3.0;
+    const std::array<double, 3> spot{0.02, 0.002, 0.06};
+    const auto bump = [&](double rho) {
+        flow->setEquilibrium([&](const std::array<double, 3>& x) {
+            FlowSample f;
+            bool here = true;
+            for (int a = 0; a < 3; ++a) here = here && std::abs(x[a] - spot[a]) < 0.5 * s.units.dx;
+            f.p = here ? (rho - 1.0) * pPerRho : 0.0;
+            return f;
+        });
+        return flow->means();
+    };
+    const FlowMeans low = bump(0.7);
+    EXPECT_NEAR(low.extremeDensity, 0.7, 1e-5);
+    for (int a = 0; a < 3; ++a) EXPECT_LE(std::abs(low.extremeAt[a] - spot[a]), 0.5 * s.units.dx);
+    EXPECT_EQ(low.extremeSolidFraction, 0.0);
+    try {
+        checkDensity(low, 1.5, 300, s.fluid);
+        ADD_FAILURE() << "rho/rho0 = 0.7 passed the watch";
+    } catch (const Error& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("rho/rho0 = 0.7"), std::string::npos) << m;
+        EXPECT_NE(m.find("latticeTipVelocity"), std::string::npos) << m;
+        EXPECT_NE(m.find("step 300"), std::string::npos) << m;
+    }
+    // Within the weakly compressible range (a developed flow at Ma 0.17 stays within 0.05): runs on.
+    const FlowMeans fine = bump(1.05);
+    EXPECT_NEAR(fine.extremeDensity, 1.05, 1e-5);
+    EXPECT_NO_THROW(checkDensity(fine, 1.5, 300, s.fluid));
+    EXPECT_THROW(checkDensity(bump(1.3), 1.5, 300, s.fluid), Error);
 }

@@ -1,4 +1,4 @@
-// Circular Couette flow through the rotating-solid path: an inner cylinder of PSM cells moving
+// Moving PSM solids. Circular Couette flow through the rotating-solid path: an inner cylinder of PSM cells moving
 // with u_s = ω × r inside a fixed outer one; the steady u_θ(r) = ω R_i² (R_o²/r − r)/(R_o² − R_i²),
 // and the torque per unit length on each cylinder, 4πμω R_i² R_o²/(R_o² − R_i²), by momentum exchange
 // (what spinUpFlow's paddle torque rests on).
@@ -21,6 +21,18 @@ double insideCircle(int x, int y, double cx, double cy, double R) {
     for (int a = 0; a < 16; ++a)
         for (int b = 0; b < 16; ++b) in += std::hypot(x + (a + 0.5) / 16 - cx, y + (b + 0.5) / 16 - cy) < R;
     return in / 256.0;
+}
+
+// A solid moving with the velocity stored per cell (flags from markSolidInterior).
+SolidField movingSolid(const std::vector<float>& eps, const std::vector<float>& ux, const std::vector<float>& uy,
+                       const std::vector<float>& uz, const std::vector<std::uint8_t>& flags) {
+    SolidField solid;
+    solid.fraction = eps.data();
+    solid.velocity[0] = ux.data();
+    solid.velocity[1] = uy.data();
+    solid.velocity[2] = uz.data();
+    solid.flags = flags.data();
+    return solid;
 }
 
 } // namespace
@@ -50,13 +62,8 @@ TEST(RotatingCylinder, CouetteProfileWithinTwoPercentAt40CellsAcrossTheGap) {
     });
     KernelParameters p;
     p.omega = 1.0 / tau;
-    SolidField solid;
-    solid.fraction = eps.data();
-    solid.velocity[0] = ux.data();
-    solid.velocity[1] = uy.data();
-    solid.velocity[2] = uz.data();
     const std::vector<std::uint8_t> flags = markSolidInterior(eps, field.size());
-    solid.flags = flags.data();
+    const SolidField solid = movingSolid(eps, ux, uy, uz, flags);
     const auto kernel = selectKernel<double>({"trt", false, true, false});
     const double nu = (tau - 0.5) / 3.0, gap = Ro - Ri;
     const long steps = long(gap * gap / nu); // one diffusion time across the gap
@@ -89,9 +96,53 @@ TEST(RotatingCylinder, CouetteProfileWithinTwoPercentAt40CellsAcrossTheGap) {
     const double outer = psmLoad(field, outerCells, solid, p.omega, c, c, 0, 1).torqueZ;
     std::printf("torque per unit length: inner %.5e, outer %.5e, exact -/+%.5e: errors %.2f %%, %.2f %%\n", inner,
                 outer, exactTorque, 100 * (-inner / exactTorque - 1), 100 * (outer / exactTorque - 1));
-    // Bound: the PSM wall sits within a fraction of a cell of R_i (the profile's 1.4 %); the
-    // torque goes with R_i² R_o²/(R_o² − R_i²): 3 %. Measured −1.5 %. The turning cylinder is the
+    // Bound: the PSM wall sits within a fraction of a cell of R_i (the profile's 1.2 %); the
+    // torque goes with R_i² R_o²/(R_o² − R_i²): 3 %. Measured −1.2 %. The turning cylinder is the
     // paddle's path. The resting outer one is printed, not asserted: its sum came out 22 % low
     // (its wholly solid cells, damped by the interior mask, exchange 10 % of it), open in docs/validation.md.
     EXPECT_NEAR(-inner / exactTorque, 1.0, 0.03);
+}
+
+// The first wholly covered layer of a moving solid's face (cells with ε = 1 beside partly covered
+// or fluid ones, so not interior) holds Noble & Torczynski's bounced non-equilibrium part
+// undamped unless it is relaxed (updateCell): a checkerboard of density there, the mode that
+// drained the paddle's shaft face at 0.5 mm (docs/stability.md), must die out, not persist.
+TEST(MovingSolidFace, CheckerboardInTheCoveredFaceLayerDecays) {
+    const int n = 16, nz = 8;
+    const double tau = 0.502, slide = 0.05; // τ near ½ as in the vessel; the solid slides in x
+    FlowField<double> field({n, n, nz});
+    const std::size_t cells = field.cells();
+    std::vector<float> eps(cells, 0.0f), ux(cells, 0.0f), uy(cells, 0.0f), uz(cells, 0.0f);
+    for (int z = 4; z < nz; ++z) // layers 4–7 solid (5, 6 interior), 0–3 fluid; periodic in z
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x) {
+                eps[field.index(x, y, z)] = 1.0f;
+                ux[field.index(x, y, z)] = float(slide);
+            }
+    const auto sign = [](int x, int y) { return (x + y) % 2 ? -1.0 : 1.0; };
+    const double amplitude0 = 1e-2;
+    initialise<double>(field, [&](int x, int y, int z) {
+        const bool face = z == 4 || z == nz - 1, solid = z >= 4;
+        return State{1.0 + (face ? amplitude0 * sign(x, y) : 0.0), {solid ? slide : 0.0, 0.0, 0.0}};
+    });
+    KernelParameters p;
+    p.omega = 1.0 / tau;
+    const std::vector<std::uint8_t> flags = markSolidInterior(eps, field.size());
+    const SolidField solid = movingSolid(eps, ux, uy, uz, flags);
+    const auto kernel = selectKernel<double>({"trt", false, true, false});
+    const auto checkerboard = [&](int z) {
+        double a = 0;
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x) a += sign(x, y) * read(field, x, y, z).rho;
+        return std::abs(a) / (n * n);
+    };
+    const int steps = 400;
+    for (int s = 0; s < steps; ++s) kernel(field, p, solid);
+    const double left = checkerboard(4) / amplitude0;
+    std::printf("checkerboard of density in the covered face layer of a sliding solid, tau %.3f: %.2e of it left "
+                "after %d steps\n",
+                tau, left, steps);
+    // Bound: measured 1.7e-6 left with coveredRelaxation ½ (7.8e-7 with 1); undamped
+    // (coveredRelaxation 0, the face as it was) 0.66 of it stays.
+    EXPECT_LT(left, 1e-3);
 }
