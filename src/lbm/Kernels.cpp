@@ -28,9 +28,15 @@ KernelFunction<T> withSwitches(const KernelChoice& c) {
 double SolidField::relaxationAt(std::size_t c, int x, int y) const {
     if (interiorAt(c)) return coveredRelaxation;
     if (fraction[c] < 1.0f) return 0;
-    double u[3];
-    velocityAt(c, x, y, u);
-    return u[0] != 0 || u[1] != 0 || u[2] != 0 ? coveredRelaxation : 0;
+    // As the kernel decides (solidLanes): a stored velocity moves where it is not zero; else the
+    // turning cells move (also while ω is still 0).
+    bool moves = flags && (flags[c] & solidTurning);
+    if (velocity[0]) {
+        double u[3];
+        velocityAt(c, x, y, u);
+        moves = u[0] != 0 || u[1] != 0 || u[2] != 0;
+    }
+    return moves ? coveredRelaxation : 0;
 }
 
 template <class T>
