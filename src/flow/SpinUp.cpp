@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -204,20 +205,24 @@ const io::TimeEntry& sourceFolder(const fs::path& sourceCase, const std::vector<
 
 // How far the lattice density may stray from ρ₀ before spinUpFlow stops: the weakly
 // compressible flow the LBM models holds for |ρ/ρ₀ − 1| ≪ 1. Measured here (docs/stability.md):
-// a healthy developed flow at Ma 0.17 stays within 0.05 (the start-up from rest within …); the
-// paddle's shaft face, when its covered cells drained (before the fix in lbm::updateCell),
-// passed 0.2 two revolutions before the NaN.
+// a flow at Ma 0.17 stays within 0.07 (0.5 mm developed: 0.043–0.065 a revolution; 2 mm from
+// rest: 0.042–0.051 over the first revolutions), at Ma 0.087 within 0.03; the paddle's shaft
+// face, when its covered cells drained (before the fix in lbm::updateCell), passed 0.2 two
+// revolutions before the NaN.
 constexpr double densityLimit = 0.2;
 
 } // namespace
 
 void checkDensity(const FlowMeans& m, double t, long long step, const lbm::FluidSettings& fluid) {
     if (std::abs(m.extremeDensity - 1.0) <= densityLimit) return;
-    char where[160];
-    std::snprintf(where, sizeof where, "rho/rho0 = %.3g at (%.4g, %.4g, %.4g) m (solid fraction %.2f)",
-                  m.extremeDensity, m.extremeAt[0], m.extremeAt[1], m.extremeAt[2], m.extremeSolidFraction);
-    throw Error("the flow left the weakly compressible range by t = " + timeName(t) + " s (step " +
-                std::to_string(step) + "): " + where + ", outside 1 +/- " + exactText(densityLimit) +
+    const bool diverged = !std::isfinite(m.extremeDensity);
+    char where[200];
+    std::snprintf(where, sizeof where, "%s%.4g at (%.4g, %.4g, %.4g) m (solid fraction %.2f)",
+                  diverged ? "the density is " : "rho/rho0 = ", m.extremeDensity, m.extremeAt[0], m.extremeAt[1],
+                  m.extremeAt[2], m.extremeSolidFraction);
+    throw Error(std::string(diverged ? "the flow diverged" : "the flow left the weakly compressible range") +
+                " by t = " + timeName(t) + " s (step " + std::to_string(step) + "): " + where +
+                (diverged ? "" : ", outside 1 +/- " + exactText(densityLimit)) +
                 "; in system/fluid.yaml lower latticeTipVelocity (now " + exactText(fluid.latticeTipVelocity) +
                 ") or choose collision.type: regularized; the run continues from its last time folder");
 }
@@ -532,12 +537,12 @@ void runSpinUp(const Case& c, MPI_Comm comm, bool dryRun) {
         if (step % sampleEvery == 0) {
             // The mean kinetic energy (a pass over every cell) samplesPerRevolution times a revolution.
             const FlowMeans m = flow->means();
+            checkDensity(m, t, step, setup.fluid); // a NaN cell too: it names where
             if (!std::isfinite(m.kineticEnergy) || !std::isfinite(torque))
                 throw Error("the flow diverged by t = " + timeName(t) + " s (step " + std::to_string(step) +
                             "): the lattice is outside what " + setup.fluid.collision +
                             " can run; in system/fluid.yaml choose collision.type: regularized and les: {type: "
                             "smagorinsky}, or lower latticeTipVelocity");
-            checkDensity(m, t, step, setup.fluid);
             densityDeviation = std::max(densityDeviation, std::abs(m.extremeDensity - 1.0));
             criterion.sumEnergy += m.kineticEnergy;
             ++criterion.energySamples;

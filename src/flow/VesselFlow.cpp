@@ -79,10 +79,14 @@ public:
     FlowMeans means() const override {
         double ke = 0, volume = 0, mass = 0;
         const int nx = local_.n[0], ny = local_.n[1];
-        // The density furthest from 1, per thread, then across threads and ranks.
+        // The density furthest from 1, per thread, then across threads and ranks; of equal ones
+        // the first cell (so the report does not depend on the thread count).
         struct Extreme {
-            double deviation = -1;
+            double deviation = -1, rho = 1;
             std::size_t cell = 0;
+            bool before(const Extreme& o) const {
+                return deviation > o.deviation || (deviation == o.deviation && cell < o.cell);
+            }
         } extreme;
 #pragma omp parallel reduction(+ : ke, volume, mass)
         {
@@ -101,11 +105,11 @@ public:
                         mass += rho;
                         // NaN counts as furthest.
                         const double d = std::isnan(rho) ? INFINITY : std::abs(rho - 1.0);
-                        if (d > mine.deviation) mine = {d, local_.index(x, y, z)};
+                        if (d > mine.deviation) mine = {d, rho, local_.index(x, y, z)};
                     }
                 }
 #pragma omp critical
-            if (mine.deviation > extreme.deviation) extreme = mine;
+            if (mine.before(extreme)) extreme = mine;
         }
         double in[3] = {ke, volume, mass}, out[3];
         MPI_Allreduce(in, out, 3, MPI_DOUBLE, MPI_SUM, comm_);
@@ -125,10 +129,9 @@ public:
             const std::size_t cell = extreme.cell, nxy = std::size_t(nx) * std::size_t(ny);
             const int x = int(cell % std::size_t(nx)), y = int(cell / std::size_t(nx) % std::size_t(ny)),
                       z = int(cell / nxy);
-            double rho, j[3];
-            field_.arrivingRow(y, z).moments(x, rho, j);
-            where[0] = rho;
-            for (int a = 0; a < 3; ++a) where[1 + a] = local_.origin[a] + ((a == 0 ? x : a == 1 ? y : z) + 0.5) * local_.dx;
+            where[0] = extreme.rho;
+            for (int a = 0; a < 3; ++a)
+                where[1 + a] = local_.origin[a] + ((a == 0 ? x : a == 1 ? y : z) + 0.5) * local_.dx;
             where[4] = fraction_[cell];
         }
         MPI_Bcast(where, 5, MPI_DOUBLE, worst.rank, comm_);

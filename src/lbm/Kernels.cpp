@@ -26,17 +26,17 @@ KernelFunction<T> withSwitches(const KernelChoice& c) {
 } // namespace
 
 double SolidField::relaxationAt(std::size_t c, int x, int y) const {
-    if (interiorAt(c)) return coveredRelaxation;
+    // As the kernel decides (updateLanes, solidLanes): wholly covered, and interior or moving —
+    // a stored velocity moves where a component is not zero; else the turning cells move (also
+    // while ω is still 0).
     if (fraction[c] < 1.0f) return 0;
-    // As the kernel decides (solidLanes): a stored velocity moves where it is not zero; else the
-    // turning cells move (also while ω is still 0).
     bool moves = flags && (flags[c] & solidTurning);
     if (velocity[0]) {
         double u[3];
         velocityAt(c, x, y, u);
         moves = u[0] != 0 || u[1] != 0 || u[2] != 0;
     }
-    return moves ? coveredRelaxation : 0;
+    return interiorAt(c) || moves ? coveredRelaxation : 0;
 }
 
 template <class T>

@@ -338,7 +338,7 @@ template <class V, class T>
     }
     if (r.vel[0]) {
         for (int a = 0; a < 3; ++a) us[a] = r.vel[a] ? fromFloats<V, T>(r.vel[a] + x) : V{};
-        moves = us[0] * us[0] + us[1] * us[1] + us[2] * us[2] > T(0) ? V{} + T(1) : V{};
+        for (int a = 0; a < 3; ++a) moves = us[a] != T(0) ? V{} + T(1) : moves;
         return true;
     }
     if (!r.flags || !anyLane(turning)) return false; // at rest (walls)

@@ -224,7 +224,7 @@ TEST(VesselFlow, MassWithThePaddleTurning) {
 TEST(VesselFlow, DensityWatchFindsTheCellFurthestFromRho0AndStopsTheRun) {
     const FlowSetup s = vesselAt4mm("trt", false);
     auto flow = makeVesselFlow(s, MPI_COMM_WORLD);
-    // p = (ρ/ρ₀ − 1) c_s² ρ_f (dx/dt)²: one cell (of the fluid, beside the blade) at ρ/ρ₀ = `rho`.
+    // p = (ρ/ρ₀ − 1) c_s² ρ_f (dx/dt)²: one cell (in the liquid, above the blade) at ρ/ρ₀ = `rho`.
     const double c = s.units.dx / s.units.dt, pPerRho = s.fluid.density * c * c / 3.0;
     const std::array<double, 3> spot{0.02, 0.002, 0.06};
     const auto bump = [&](double rho) {

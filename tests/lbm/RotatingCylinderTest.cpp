@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -103,46 +104,79 @@ TEST(RotatingCylinder, CouetteProfileWithinTwoPercentAt40CellsAcrossTheGap) {
     EXPECT_NEAR(-inner / exactTorque, 1.0, 0.03);
 }
 
-// The first wholly covered layer of a moving solid's face (cells with ε = 1 beside partly covered
-// or fluid ones, so not interior) holds Noble & Torczynski's bounced non-equilibrium part
-// undamped unless it is relaxed (updateCell): a checkerboard of density there, the mode that
-// drained the paddle's shaft face at 0.5 mm (docs/stability.md), must die out, not persist.
-TEST(MovingSolidFace, CheckerboardInTheCoveredFaceLayerDecays) {
-    const int n = 16, nz = 8;
-    const double tau = 0.502, slide = 0.05; // τ near ½ as in the vessel; the solid slides in x
-    FlowField<double> field({n, n, nz});
+namespace {
+
+// What is left of a checkerboard of density (amplitude 1e-2) put into the first wholly covered
+// layer of a moving solid's face after 400 steps at τ = 0.502, over the amplitude. Layers 4–7
+// of an n × n × 8 periodic box are solid (5, 6 interior; 4, 7 beside the fluid of 0–3),
+// sliding in x with a stored velocity, or (turning) flagged solidTurning, spinning about the
+// box's centre line as the paddle's cells do.
+template <class T>
+double checkerboardLeft(int n, bool turning) {
+    const int nz = 8;
+    const double tau = 0.502, slide = 0.05, spin = 0.004;
+    FlowField<T> field({n, n, nz});
     const std::size_t cells = field.cells();
     std::vector<float> eps(cells, 0.0f), ux(cells, 0.0f), uy(cells, 0.0f), uz(cells, 0.0f);
-    for (int z = 4; z < nz; ++z) // layers 4–7 solid (5, 6 interior), 0–3 fluid; periodic in z
+    for (int z = 4; z < nz; ++z)
         for (int y = 0; y < n; ++y)
             for (int x = 0; x < n; ++x) {
                 eps[field.index(x, y, z)] = 1.0f;
                 ux[field.index(x, y, z)] = float(slide);
             }
+    const double centre = 0.5 * n;
+    const auto solidVelocity = [&](int x, int y) {
+        return turning ? std::array<double, 2>{-spin * (y + 0.5 - centre), spin * (x + 0.5 - centre)}
+                       : std::array<double, 2>{slide, 0.0};
+    };
     const auto sign = [](int x, int y) { return (x + y) % 2 ? -1.0 : 1.0; };
     const double amplitude0 = 1e-2;
-    initialise<double>(field, [&](int x, int y, int z) {
+    initialise<T>(field, [&](int x, int y, int z) {
         const bool face = z == 4 || z == nz - 1, solid = z >= 4;
-        return State{1.0 + (face ? amplitude0 * sign(x, y) : 0.0), {solid ? slide : 0.0, 0.0, 0.0}};
+        const auto u = solidVelocity(x, y);
+        return State{1.0 + (face ? amplitude0 * sign(x, y) : 0.0), {solid ? u[0] : 0.0, solid ? u[1] : 0.0, 0.0}};
     });
     KernelParameters p;
     p.omega = 1.0 / tau;
-    const std::vector<std::uint8_t> flags = markSolidInterior(eps, field.size());
-    const SolidField solid = movingSolid(eps, ux, uy, uz, flags);
-    const auto kernel = selectKernel<double>({"trt", false, true, false});
-    const auto checkerboard = [&](int z) {
-        double a = 0;
-        for (int y = 0; y < n; ++y)
-            for (int x = 0; x < n; ++x) a += sign(x, y) * read(field, x, y, z).rho;
-        return std::abs(a) / (n * n);
-    };
-    const int steps = 400;
-    for (int s = 0; s < steps; ++s) kernel(field, p, solid);
-    const double left = checkerboard(4) / amplitude0;
-    std::printf("checkerboard of density in the covered face layer of a sliding solid, tau %.3f: %.2e of it left "
-                "after %d steps\n",
-                tau, left, steps);
-    // Bound: measured 1.7e-6 left with coveredRelaxation ½ (7.8e-7 with 1); undamped
-    // (coveredRelaxation 0, the face as it was) 0.66 of it stays.
-    EXPECT_LT(left, 1e-3);
+    std::vector<std::uint8_t> flags = markSolidInterior(eps, field.size());
+    SolidField solid;
+    if (turning) {
+        for (std::size_t c = 0; c < cells; ++c)
+            if (eps[c] > 0) flags[c] |= solidTurning;
+        solid.fraction = eps.data();
+        solid.flags = flags.data();
+        solid.spin.omega = spin;
+        solid.spin.axis[0] = solid.spin.axis[1] = centre;
+    } else {
+        solid = movingSolid(eps, ux, uy, uz, flags);
+    }
+    const auto kernel = selectKernel<T>({"trt", false, true, false});
+    for (int s = 0; s < 400; ++s) kernel(field, p, solid);
+    double a = 0;
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) a += sign(x, y) * read(field, x, y, 4).rho;
+    return std::abs(a) / (n * n) / amplitude0;
+}
+
+} // namespace
+
+// The first wholly covered layer of a moving solid's face (cells with ε = 1 beside partly covered
+// or fluid ones, so not interior) holds Noble & Torczynski's bounced non-equilibrium part
+// undamped unless it is relaxed (updateCell): a checkerboard of density there, the mode that
+// drained the paddle's shaft face at 0.5 mm (docs/stability.md), must die out, not persist.
+// Both ways a solid moves (stored velocity, turning flag), fp64 and fp32, and a row width (18)
+// that leaves a part lane set at each row's end.
+TEST(MovingSolidFace, CheckerboardInTheCoveredFaceLayerDecays) {
+    for (const int n : {16, 18})
+        for (const bool turning : {false, true}) {
+            const double left64 = checkerboardLeft<double>(n, turning), left32 = checkerboardLeft<float>(n, turning);
+            std::printf("checkerboard of density in the covered face layer of a %s solid, %d cells wide, tau 0.502: "
+                        "%.2e (fp64), %.2e (fp32) of it left after 400 steps\n",
+                        turning ? "turning" : "sliding", n, left64, left32);
+            // Bound: measured 1.7e-6 left (sliding, fp64) with coveredRelaxation ½, 7.8e-7 with 1;
+            // undamped (coveredRelaxation 0, the face as it was) 0.66 of it stays. fp32 holds ρ to
+            // ~1e-7, a 1e-5 share of the amplitude.
+            EXPECT_LT(left64, 1e-3);
+            EXPECT_LT(left32, 1e-3);
+        }
 }
