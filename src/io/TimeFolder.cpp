@@ -104,12 +104,17 @@ std::vector<TimeEntry> listTimes(const fs::path& parent) {
     std::vector<TimeEntry> out;
     if (!fs::is_directory(parent)) return out;
     // A run killed between the two renames of a rewrite left the complete old folder as
-    // <t>.old.tmp and no <t>: put it back.
+    // <t>.old.tmp and no <t>: put it back. Every rank of a run lists the times, so another may
+    // have put it back first: then this rename finds nothing to move, and <t> is there.
     for (const auto& e : fs::directory_iterator(parent)) {
         const std::string n = e.path().filename().string();
         if (n.size() > 8 && n.ends_with(".old.tmp") && fs::exists(e.path() / "time.yaml")) {
             const fs::path original = parent / n.substr(0, n.size() - 8);
-            if (!fs::exists(original)) fs::rename(e.path(), original);
+            std::error_code failed;
+            if (!fs::exists(original)) fs::rename(e.path(), original, failed);
+            if (failed && !fs::exists(original))
+                throw Error("cannot put the complete time folder " + e.path().string() + " back as " +
+                            original.string() + ": " + failed.message());
         }
     }
     for (const auto& e : fs::directory_iterator(parent)) {
