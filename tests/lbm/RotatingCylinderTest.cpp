@@ -100,7 +100,8 @@ TEST(RotatingCylinder, CouetteProfileWithinTwoPercentAt40CellsAcrossTheGap) {
     // Bound: the PSM wall sits within a fraction of a cell of R_i (the profile's 1.2 %); the
     // torque goes with R_i² R_o²/(R_o² − R_i²): 3 %. Measured −1.2 %. The turning cylinder is the
     // paddle's path. The resting outer one is printed, not asserted: its sum came out 22 % low
-    // (its wholly solid cells, damped by the interior mask, exchange 10 % of it), open in docs/validation.md.
+    // (its wholly solid cells, damped by the interior mask, exchanged 10 % of it before their
+    // relaxation changed), open in docs/validation.md.
     EXPECT_NEAR(-inner / exactTorque, 1.0, 0.03);
 }
 
