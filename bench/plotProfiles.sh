@@ -1,29 +1,31 @@
 #!/bin/bash
-# plotProfiles.sh [-last N] [-heights "Z1 Z2 Z3"] -o FILE.png LABEL=CASE...: the comparisonLines
-# profiles of spun-up cases side by side, as docs/validation.md shows them: u_theta/U_tip (top
+# plotProfiles.sh [-last N] [-heights "Z1 Z2 Z3"] [-function NAME] -o FILE.png LABEL=CASE...: the
+# profiles (function object NAME, default comparisonLines) of spun-up cases side by side, as
+# docs/validation.md shows them: u_theta/U_tip (top
 # row) and u_z/U_tip (bottom row) against r at each height (mm; default 34.3 75 100: the blade,
 # mid-vessel, near the sampling zone's top), each the mean over the last N completed revolutions
 # (default 5) of the case's last start folder, one line per case. Needs awk and gnuplot
 # (gnuplot-nox); the gnuplot script and the data are kept beside the PNG (FILE.png.gp, .dat).
-last=5 heights="34.3 75 100" out=
+last=5 heights="34.3 75 100" function=comparisonLines out=
 while [ $# -gt 0 ]; do
     case $1 in
         -last) last=$2; shift 2 ;;
         -heights) heights=$2; shift 2 ;;
+        -function) function=$2; shift 2 ;;
         -o) out=$2; shift 2 ;;
-        -*) echo "plotProfiles.sh: unknown option $1 (valid: -last N, -heights \"Z...\", -o FILE.png)" >&2; exit 1 ;;
+        -*) echo "plotProfiles.sh: unknown option $1 (valid: -last N, -heights \"Z...\", -function NAME, -o FILE.png)" >&2; exit 1 ;;
         *) break ;;
     esac
 done
-[ -n "$out" ] && [ $# -gt 0 ] || { echo "usage: plotProfiles.sh [-last N] [-heights \"Z...\"] -o FILE.png LABEL=CASE..." >&2; exit 1; }
+[ -n "$out" ] && [ $# -gt 0 ] || { echo "usage: plotProfiles.sh [-last N] [-heights \"Z...\"] [-function NAME] -o FILE.png LABEL=CASE..." >&2; exit 1; }
 data=$out.dat
 : > "$data"
 labels=()
 for pair in "$@"; do
     label=${pair%%=*} case=${pair#*=}
     [ "$label" != "$pair" ] || { echo "plotProfiles.sh: '$pair' is not LABEL=CASE" >&2; exit 1; }
-    prof=$(ls "$case"/postProcessing/comparisonLines/*/profiles.csv 2>/dev/null | sort -t/ -k4 -g | tail -1)
-    [ -n "$prof" ] || { echo "plotProfiles.sh: $case has no postProcessing/comparisonLines/*/profiles.csv" >&2; exit 1; }
+    prof=$(ls "$case"/postProcessing/"$function"/*/profiles.csv 2>/dev/null | sort -t/ -k4 -g | tail -1)
+    [ -n "$prof" ] || { echo "plotProfiles.sh: $case has no postProcessing/$function/*/profiles.csv" >&2; exit 1; }
     labels+=("$label")
     # One block per case (gnuplot index): z [mm], r [mm], mean u_theta/U_tip, mean u_z/U_tip.
     awk -F, -v last="$last" 'FNR > 1 { rev[FNR] = $1; line[FNR] = $0; if ($1 > top) top = $1 }

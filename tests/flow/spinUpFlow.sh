@@ -122,6 +122,12 @@ awk -F, 'NR > 1 {
     if (bad != "") { print "profiles.csv: " bad; exit 1 }
     print "profiles: " rows " rows over 2 heights"
 }' $csv || fail "profiles.csv"
+# bench/plotProfiles.sh draws them: a PNG, and its data with both heights.
+bash "$src/bench/plotProfiles.sh" -last 1 -heights "15 75" -function lines -o lines.png "4 mm=." > log.plot 2>&1 ||
+    { cat log.plot; fail "plotProfiles.sh"; }
+[ "$(head -c 4 lines.png | od -An -c | tr -d ' ')" = "211PNG" ] || fail "plotProfiles.sh wrote no PNG"
+[ "$(awk 'NF == 4 { z[$1] = 1 } END { print length(z) }' lines.png.dat)" = 2 ] || fail "lines.png.dat lacks a height"
+echo "plotProfiles: lines.png"
 cd .. || exit 1
 
 # mapFields: one case's flow onto another's lattice. Onto the same lattice, from 2 ranks onto 1,
