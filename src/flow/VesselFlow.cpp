@@ -84,6 +84,7 @@ public:
         struct Extreme {
             double deviation = -1, rho = 1;
             std::size_t cell = 0;
+            int x = 0, y = 0, z = 0;
             bool before(const Extreme& o) const {
                 return deviation > o.deviation || (deviation == o.deviation && cell < o.cell);
             }
@@ -105,7 +106,7 @@ public:
                         mass += rho;
                         // NaN counts as furthest.
                         const double d = std::isnan(rho) ? INFINITY : std::abs(rho - 1.0);
-                        if (d > mine.deviation) mine = {d, rho, local_.index(x, y, z)};
+                        if (d > mine.deviation) mine = {d, rho, local_.index(x, y, z), x, y, z};
                     }
                 }
 #pragma omp critical
@@ -126,13 +127,10 @@ public:
         MPI_Allreduce(&mine, &worst, 1, MPI_DOUBLE_INT, MPI_MAXLOC, comm_);
         double where[5] = {0, 0, 0, 0, 0};
         if (mine.rank == worst.rank) {
-            const std::size_t cell = extreme.cell, nxy = std::size_t(nx) * std::size_t(ny);
-            const int x = int(cell % std::size_t(nx)), y = int(cell / std::size_t(nx) % std::size_t(ny)),
-                      z = int(cell / nxy);
+            const std::array<double, 3> at = centre(extreme.x, extreme.y, extreme.z);
             where[0] = extreme.rho;
-            for (int a = 0; a < 3; ++a)
-                where[1 + a] = local_.origin[a] + ((a == 0 ? x : a == 1 ? y : z) + 0.5) * local_.dx;
-            where[4] = fraction_[cell];
+            for (int a = 0; a < 3; ++a) where[1 + a] = at[std::size_t(a)];
+            where[4] = fraction_[extreme.cell];
         }
         MPI_Bcast(where, 5, MPI_DOUBLE, worst.rank, comm_);
         m.extremeDensity = where[0];
@@ -251,15 +249,14 @@ public:
     }
 
     void setEquilibrium(const std::function<FlowSample(const std::array<double, 3>&)>& at) override {
-        const double c = setup_.units.dx / setup_.units.dt, dx = local_.dx;
+        const double c = setup_.units.dx / setup_.units.dt;
         // Each cell's store writes slots of its own (at either parity): the cells are independent.
 #pragma omp parallel for collapse(2) schedule(static)
         for (int z = 0; z < local_.n[2]; ++z)
             for (int y = 0; y < local_.n[1]; ++y)
                 for (int x = 0; x < local_.n[0]; ++x) {
                     T f[lbm::D3Q19::q];
-                    const FlowSample s = at({local_.origin[0] + (x + 0.5) * dx, local_.origin[1] + (y + 0.5) * dx,
-                                             local_.origin[2] + (z + 0.5) * dx});
+                    const FlowSample s = at(centre(x, y, z));
                     // The inverse of toSi().
                     const T rho = T(1.0 + 3.0 * s.p / (setup_.fluid.density * c * c));
                     const T u[3] = {T(s.U[0] / c), T(s.U[1] / c), T(s.U[2] / c)};
@@ -332,6 +329,11 @@ private:
     void moments(int x, int y, int z, double& rho, double u[3]) const {
         field_.arrivingRow(y, z).moments(x, rho, u);
         for (int a = 0; a < 3; ++a) u[a] /= rho;
+    }
+    // The centre (m) of this rank's cell (x, y, z), z counting its lower ghost layer as 0.
+    std::array<double, 3> centre(int x, int y, int z) const {
+        return {local_.origin[0] + (x + 0.5) * local_.dx, local_.origin[1] + (y + 0.5) * local_.dx,
+                local_.origin[2] + (z + 0.5) * local_.dx};
     }
     // Lattice (ρ, u) → SI velocity and the pressure above the reference, p = c_s² (ρ − 1) ρ_f c².
     void toSi(double rho, const double u[3], double v[4]) const {
