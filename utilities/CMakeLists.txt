@@ -10,3 +10,6 @@ target_link_libraries(compareProfiles PRIVATE tabletsim::analysis)
 
 add_executable(mapFields mapFields.cpp)
 target_link_libraries(mapFields PRIVATE tabletsim::flow)
+
+add_executable(cloneCase cloneCase.cpp)
+target_link_libraries(cloneCase PRIVATE tabletsim::io)
