@@ -34,6 +34,23 @@ contactModel:
   adhesionStiffnessRatio: 0.0    # kc/k1
   plasticityDepth: 0.1           # phiF, fraction of the particle diameter
   characteristicVelocity: 0.5    # m/s, for the loading stiffness of hooke
+bonds:
+  # Cohesion formed by compaction: a parallel bond (Potyondy & Cundall 2004) at every particle
+  # contact of the compact at the end of the hold, computed by tabletsim and applied through
+  # LIGGGHTS' fix external each DEM step (docs/compaction.md). Stresses are on the soft
+  # particles' scale (Y* = 4.7 MPa here, about 1/1000 of a real tablet's): see docs/compaction.md.
+  type: parallel              # parallel | none (the compact holds by friction only)
+  radiusMultiplier: 1.0       # bond radius / radius of the contact circle (the overlap at formation)
+  dampingRatio: 0.1           # of the bond's normal and shear springs (1 = critical)
+  pairs:                      # type pairs that bond; a pair not listed does not
+    - types: [api, api]
+      youngsModulus: 6.13e6   # Pa, the bond material: normal stiffness per area E/(r_i + r_j)
+      shearStiffnessRatio: 0.4  # shear/normal stiffness per area (G/E = 1/(2(1 + nu)))
+      tensileStrength: 2.0e4  # Pa, dry
+      shearStrength: 2.0e4    # Pa, dry
+  wetting:                    # bond strength falls linearly with the mean wetness w of its two particles
+    wetStrengthFraction: 0.14 # wet / dry strength (van der Waals across water, DESIGN.md §4)
+    fullyWetAt: 1.0           # w at which the strength reaches that fraction
 cohesion:
   type: none                  # none | sjkr | sjkr2
   energyDensity: 0.0          # J/m³, sjkr only

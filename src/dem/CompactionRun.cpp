@@ -9,6 +9,7 @@
 #include "core/TimeName.h"
 #include "dem/Heckel.h"
 #include "dem/Liggghts.h"
+#include "dem/ParticleContacts.h"
 #include "io/Checksum.h"
 #include "io/CsvWriter.h"
 #include "io/PvdCollection.h"
@@ -51,8 +52,6 @@ struct Sample {
     Phase phase = Phase::pour;
 };
 
-// Contacts between particles (overlap > 0) per particle, on a uniform grid of cells of one
-// largest diameter.
 // The particle state a restart must reproduce exactly: tags, positions, velocities, radii.
 std::string particleHash(const Particles& p) {
     io::Fnv1a64 h;
@@ -61,38 +60,6 @@ std::string particleHash(const Particles& p) {
     h.update(p.v.data(), p.v.size() * sizeof(double));
     h.update(p.radius.data(), p.radius.size() * sizeof(double));
     return io::hex(h.value());
-}
-
-std::vector<std::int32_t> coordination(const Particles& p) {
-    const std::size_t n = p.size();
-    std::vector<std::int32_t> z(n, 0);
-    if (n == 0) return z;
-    const double cell = 2.0 * *std::max_element(p.radius.begin(), p.radius.end());
-    double lo[3] = {1e300, 1e300, 1e300};
-    for (std::size_t i = 0; i < n; ++i)
-        for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], p.x[3 * i + d]);
-    const auto key = [&](std::size_t i, int d) {
-        return static_cast<long long>(std::floor((p.x[3 * i + d] - lo[d]) / cell));
-    };
-    std::map<std::array<long long, 3>, std::vector<std::size_t>> grid;
-    for (std::size_t i = 0; i < n; ++i) grid[{key(i, 0), key(i, 1), key(i, 2)}].push_back(i);
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::array<long long, 3> k{key(i, 0), key(i, 1), key(i, 2)};
-        for (long long a = -1; a <= 1; ++a)
-            for (long long b = -1; b <= 1; ++b)
-                for (long long c = -1; c <= 1; ++c) {
-                    auto it = grid.find({k[0] + a, k[1] + b, k[2] + c});
-                    if (it == grid.end()) continue;
-                    for (std::size_t j : it->second) {
-                        if (j == i) continue;
-                        double d2 = 0;
-                        for (int d = 0; d < 3; ++d) d2 += std::pow(p.x[3 * i + d] - p.x[3 * j + d], 2);
-                        const double rs = p.radius[i] + p.radius[j];
-                        if (d2 < rs * rs) ++z[i];
-                    }
-                }
-    }
-    return z;
 }
 
 class CompactionRunner {

@@ -17,6 +17,17 @@ const std::vector<std::string>& contactModels() {
     return models;
 }
 
+const std::vector<std::string>& bondModels() {
+    static const std::vector<std::string> models{"none", "parallel"};
+    return models;
+}
+
+const BondPairSettings* BondSettings::pair(int a, int b) const {
+    for (const auto& p : pairs)
+        if ((p.typeA == a && p.typeB == b) || (p.typeA == b && p.typeB == a)) return &p;
+    return nullptr;
+}
+
 namespace {
 
 const Range particleRadius = Range::between(1e-6, 0.01); // m
@@ -64,6 +75,40 @@ SizeDistribution readSize(const Dict& d) {
         if (!(s.d10 < s.d50 && s.d50 < s.d90)) d.fail("d50", "expected d10 < d50 < d90 (diameters in m)");
     }
     return s;
+}
+
+BondSettings readBonds(const Dict& d, const std::vector<ParticleType>& types) {
+    BondSettings b;
+    b.type = d.word("type", bondModels());
+    if (!b.on()) {
+        for (const char* k : {"radiusMultiplier", "dampingRatio", "pairs", "wetting"}) d.accept(k);
+        return b;
+    }
+    b.radiusMultiplier = d.number("radiusMultiplier", Range{0.0, 2.0, true, false});
+    b.dampingRatio = d.number("dampingRatio", Range::between(0.0, 1.0));
+    std::vector<std::string> names;
+    for (const auto& t : types) names.push_back(t.name);
+    for (const Dict& p : d.list("pairs")) {
+        const std::vector<std::string> pair = p.words("types", names);
+        if (pair.size() != 2) p.fail("types", "give two particle type names, e.g. [api, api]");
+        BondPairSettings s;
+        s.typeA = static_cast<int>(std::find(names.begin(), names.end(), pair[0]) - names.begin());
+        s.typeB = static_cast<int>(std::find(names.begin(), names.end(), pair[1]) - names.begin());
+        if (b.pair(s.typeA, s.typeB))
+            p.fail("types", "the pair " + pair[0] + "-" + pair[1] + " is given twice");
+        s.youngsModulus = p.number("youngsModulus", Range::positive());
+        s.shearStiffnessRatio = p.number("shearStiffnessRatio", Range{0.0, 10.0, true, false});
+        s.tensileStrength = p.number("tensileStrength", Range::positive());
+        s.shearStrength = p.number("shearStrength", Range::positive());
+        b.pairs.push_back(s);
+    }
+    if (b.pairs.empty())
+        d.fail("pairs", "bonds of type parallel need at least one pair, e.g. {types: [" + names.front() + ", " +
+                            names.front() + "], youngsModulus: ..., tensileStrength: ..., shearStrength: ...}");
+    const Dict w = d.sub("wetting");
+    b.wetStrengthFraction = w.number("wetStrengthFraction", Range::between(0.0, 1.0));
+    b.fullyWetAt = w.number("fullyWetAt", Range{0.0, 1.0, true, false});
+    return b;
 }
 
 } // namespace
@@ -135,6 +180,7 @@ DemSettings readDemSettings(const Dict& d) {
         p["plasticityDepth"] = c.number("plasticityDepth", Range{0.0, 1.0, true, true});
         p["characteristicVelocity"] = c.number("characteristicVelocity", Range::positive());
     }
+    s.bonds = readBonds(d.sub("bonds"), s.types);
     const Dict coh = d.sub("cohesion");
     s.contact.cohesion = coh.word("type", {"none", "sjkr", "sjkr2"});
     if (s.contact.cohesion != "none") s.contact.cohesionEnergyDensity = coh.number("energyDensity", Range::atLeast(0));

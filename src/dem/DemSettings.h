@@ -43,15 +43,43 @@ struct ContactModel {
     double parameter(const std::string& name) const { return parameters.at(name); }
 };
 
+// A parallel bond (Potyondy & Cundall 2004) between two particle types: a disc of elastic
+// material across the contact, made where the compact was pressed (dem.yaml bonds.pairs).
+struct BondPairSettings {
+    int typeA = 0, typeB = 0;   // 0-based indices into DemSettings::types
+    double youngsModulus = 0;   // Pa, the bond material: normal stiffness per area E/(r_i + r_j)
+    double shearStiffnessRatio = 0; // shear / normal stiffness per area
+    double tensileStrength = 0; // Pa, dry
+    double shearStrength = 0;   // Pa, dry
+};
+
+struct BondSettings {
+    std::string type = "none"; // none | parallel
+    // Bond radius = radiusMultiplier × the radius of the circle where the two spheres overlap
+    // when the bond forms (at the end of the hold): the plastic contact grows with pressure.
+    double radiusMultiplier = 1;
+    double dampingRatio = 0;          // of the bond's normal and shear springs (critical = 1)
+    std::vector<BondPairSettings> pairs;
+    // Weakening by water: strength × (1 − (1 − wetStrengthFraction)·min(1, w/fullyWetAt)), w the
+    // mean wetness of the two particles (0 dry, 1 soaked).
+    double wetStrengthFraction = 1;
+    double fullyWetAt = 1;
+    bool on() const { return type != "none"; }
+    // The pair settings of two types, or nullptr: those types do not bond.
+    const BondPairSettings* pair(int typeA, int typeB) const;
+};
+
 struct DemSettings {
     std::map<std::string, Material> materials;
     std::vector<ParticleType> types;
     ContactModel contact;
+    BondSettings bonds;
     std::vector<std::string> liggghtsCommands; // expert pass-through, run after the set-up
 };
 
 const std::vector<std::string>& particleRoles();
 const std::vector<std::string>& contactModels();
+const std::vector<std::string>& bondModels();
 DemSettings readDemSettings(const Dict& dem);
 
 struct CompressionSettings {

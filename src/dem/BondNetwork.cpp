@@ -1,0 +1,244 @@
+#include "BondNetwork.h"
+
+#include <atom.h>
+#include <fix_external.h>
+#include <fix_property_atom.h>
+#include <lammps.h>
+#include <modify.h>
+#include <neighbor.h>
+#include <update.h>
+
+#include "core/Error.h"
+#include "dem/ParticleContacts.h"
+#include "io/StateFile.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace tabletsim::dem {
+
+namespace {
+
+// One row of the state file per bond (doubles; tags are exact up to 2^53).
+constexpr std::size_t columns = 19;
+const std::string stateKind = "dem.parallelBonds";
+
+void toRow(const ParallelBond& b, double* r) {
+    const double v[columns] = {double(b.tagI),      double(b.tagJ),      double(b.pair),      b.radius0,
+                               b.radiusI0,          b.radiusJ0,          b.length0,           b.normalStiffness,
+                               b.shearStiffness,    b.tensileStrength,   b.shearStrength,     b.shearForce[0],
+                               b.shearForce[1],     b.shearForce[2],     b.bendingMoment[0],  b.bendingMoment[1],
+                               b.bendingMoment[2],  b.twistingMoment,    b.brokenAt};
+    std::copy(v, v + columns, r);
+}
+
+ParallelBond fromRow(const double* r) {
+    ParallelBond b;
+    b.tagI = static_cast<std::int32_t>(r[0]);
+    b.tagJ = static_cast<std::int32_t>(r[1]);
+    b.pair = static_cast<std::int32_t>(r[2]);
+    b.radius0 = r[3];
+    b.radiusI0 = r[4];
+    b.radiusJ0 = r[5];
+    b.length0 = r[6];
+    b.normalStiffness = r[7];
+    b.shearStiffness = r[8];
+    b.tensileStrength = r[9];
+    b.shearStrength = r[10];
+    b.shearForce = {r[11], r[12], r[13]};
+    b.bendingMoment = {r[14], r[15], r[16]};
+    b.twistingMoment = r[17];
+    b.brokenAt = r[18];
+    return b;
+}
+
+void fixExternalCallback(void* self, LAMMPS_NS::bigint step, int nlocal, int*, double**, double** force) {
+    static_cast<BondNetwork*>(self)->apply(static_cast<long long>(step), nlocal, force);
+}
+
+LAMMPS_NS::FixPropertyAtom* wetnessFix(LAMMPS_NS::LAMMPS& lmp) {
+    const int i = lmp.modify->find_fix(BondNetwork::wetnessFixId);
+    return i < 0 ? nullptr : static_cast<LAMMPS_NS::FixPropertyAtom*>(lmp.modify->fix[i]);
+}
+
+} // namespace
+
+BondNetwork::BondNetwork(const BondSettings& settings, MPI_Comm comm) : settings_(settings), comm_(comm) {
+    MPI_Comm_size(comm, &ranks_);
+}
+
+std::vector<std::string> BondNetwork::commands() {
+    // Wetness: kept in restarts, sent to ghosts (a bond's strength needs both partners'), 0 = dry.
+    return {std::string("fix ") + wetnessFixId + " all property/atom wetness scalar yes yes no 0.0",
+            std::string("fix ") + fixId + " all external pf/callback 1 1"};
+}
+
+void BondNetwork::attach(Liggghts& lig) {
+    auto& lmp = lig.lammps();
+    const int i = lmp.modify->find_fix(fixId);
+    if (i < 0) throw Error("LIGGGHTS has no fix '" + std::string(fixId) + "': run BondNetwork::commands() first");
+    static_cast<LAMMPS_NS::FixExternal*>(lmp.modify->fix[i])->set_callback(fixExternalCallback, this);
+    lig_ = &lig;
+    lastStep_ = lig.step(); // the set-up of the next run re-evaluates this step, it does not advance
+}
+
+void BondNetwork::form(const Particles& all, double time) {
+    if (!bonds_.empty()) throw Error("the bonds of this compact were formed already");
+    for (const auto& [i, j] : touchingPairs(all)) {
+        const BondPairSettings* s = settings_.pair(all.type[i] - 1, all.type[j] - 1);
+        if (!s) continue;
+        double d2 = 0;
+        for (int k = 0; k < 3; ++k) d2 += std::pow(all.x[3 * j + k] - all.x[3 * i + k], 2);
+        const double d = std::sqrt(d2), ri = all.radius[i], rj = all.radius[j];
+        // The circle where the two spheres intersect: its radius grows with the overlap.
+        const double along = (d2 + ri * ri - rj * rj) / (2.0 * d);
+        const double circle2 = ri * ri - along * along;
+        if (circle2 <= 0) continue;
+        ParallelBond b;
+        const bool ordered = all.tag[i] < all.tag[j];
+        b.tagI = ordered ? all.tag[i] : all.tag[j];
+        b.tagJ = ordered ? all.tag[j] : all.tag[i];
+        b.pair = static_cast<std::int32_t>(s - settings_.pairs.data());
+        b.radius0 = settings_.radiusMultiplier * std::sqrt(circle2);
+        b.radiusI0 = ordered ? ri : rj;
+        b.radiusJ0 = ordered ? rj : ri;
+        b.length0 = d;
+        b.normalStiffness = s->youngsModulus / (ri + rj);
+        b.shearStiffness = s->shearStiffnessRatio * b.normalStiffness;
+        b.tensileStrength = s->tensileStrength;
+        b.shearStrength = s->shearStrength;
+        bonds_.push_back(b);
+    }
+    authority_.assign(bonds_.size(), 0);
+    (void)time;
+}
+
+void BondNetwork::apply(long long step, int nlocal, double** force) {
+    auto& lmp = lig_->lammps();
+    auto& a = *lmp.atom;
+    for (int i = 0; i < nlocal; ++i) force[i][0] = force[i][1] = force[i][2] = 0.0;
+    LAMMPS_NS::FixPropertyAtom* wet = wetnessFix(lmp);
+    if (lmp.neighbor->ago == 0) {
+        // Particles may have changed rank: take the authorities' history, refresh ghost wetness.
+        if (ranks_ > 1) synchronise();
+        if (wet) wet->do_forward_comm();
+    }
+    const bool advance = step != lastStep_;
+    const double dt = advance ? lmp.update->dt : 0.0;
+    const double time = lmp.update->atime + double(lmp.update->ntimestep - lmp.update->atimestep) * lmp.update->dt;
+    const auto body = [&](int k) {
+        return BondBody{{a.x[k][0], a.x[k][1], a.x[k][2]},
+                        {a.v[k][0], a.v[k][1], a.v[k][2]},
+                        {a.omega[k][0], a.omega[k][1], a.omega[k][2]},
+                        a.radius[k],
+                        a.rmass[k]};
+    };
+    const double weakening = 1.0 - settings_.wetStrengthFraction;
+    for (std::size_t n = 0; n < bonds_.size(); ++n) {
+        ParallelBond& b = bonds_[n];
+        const int i = a.map(b.tagI), j = a.map(b.tagJ);
+        const bool localI = i >= 0 && i < nlocal, localJ = j >= 0 && j < nlocal;
+        authority_[n] = localI; // broken ones too: the break must reach every rank
+        if (!b.intact() || (!localI && !localJ)) continue;
+        if (i < 0 || j < 0) {
+            // The partner is farther than the ghost cut-off: stretched far past any strength.
+            if (localI) {
+                b.brokenAt = time;
+                ++lostPartners_;
+            }
+            continue;
+        }
+        double factor = 1.0;
+        if (wet && weakening > 0) {
+            const double w = 0.5 * (wet->vector_atom[i] + wet->vector_atom[j]);
+            factor = 1.0 - weakening * std::min(1.0, std::max(0.0, w) / settings_.fullyWetAt);
+        }
+        const BondLoad load = evaluate(b, body(i), body(j), dt, factor, settings_.dampingRatio, time);
+        if (load.broke) continue;
+        if (localI)
+            for (int k = 0; k < 3; ++k) {
+                force[i][k] += load.forceOnI[k];
+                a.torque[i][k] += load.torqueOnI[k];
+            }
+        if (localJ)
+            for (int k = 0; k < 3; ++k) {
+                force[j][k] -= load.forceOnI[k];
+                a.torque[j][k] += load.torqueOnJ[k];
+            }
+    }
+    lastStep_ = step;
+}
+
+void BondNetwork::synchronise() {
+    // Each bond's row from its authority (the one rank that owned its lower tag); a bond no rank
+    // evaluated since the last exchange is the same everywhere and stays as it is.
+    const std::size_t n = bonds_.size();
+    std::vector<double> rows(n * (columns + 1), 0.0), sum(rows.size());
+    for (std::size_t k = 0; k < n; ++k)
+        if (authority_[k]) {
+            toRow(bonds_[k], &rows[k * (columns + 1)]);
+            rows[k * (columns + 1) + columns] = 1.0;
+        }
+    MPI_Allreduce(rows.data(), sum.data(), static_cast<int>(rows.size()), MPI_DOUBLE, MPI_SUM, comm_);
+    for (std::size_t k = 0; k < n; ++k)
+        if (sum[k * (columns + 1) + columns] > 0) bonds_[k] = fromRow(&sum[k * (columns + 1)]);
+}
+
+void BondNetwork::write(const std::filesystem::path& file) {
+    if (ranks_ > 1) synchronise();
+    int rank = 0;
+    MPI_Comm_rank(comm_, &rank);
+    if (rank != 0) return;
+    std::vector<double> rows(bonds_.size() * columns);
+    for (std::size_t k = 0; k < bonds_.size(); ++k) toRow(bonds_[k], &rows[k * columns]);
+    io::writeState(file, stateKind, std::span<const double>(rows), {columns, bonds_.size(), 1, 1});
+}
+
+void BondNetwork::read(const std::filesystem::path& file) {
+    io::StateArrayInfo info;
+    const std::vector<double> rows = io::readState<double>(file, stateKind, &info);
+    if (info.extents[0] != columns)
+        throw Error(file.string() + ": a bond file of " + std::to_string(info.extents[0]) + " columns, expected " +
+                    std::to_string(columns));
+    bonds_.clear();
+    for (std::size_t k = 0; k < info.extents[1]; ++k) {
+        bonds_.push_back(fromRow(&rows[k * columns]));
+        if (bonds_.back().pair < 0 || bonds_.back().pair >= static_cast<int>(settings_.pairs.size()))
+            throw Error(file.string() + ": bond " + std::to_string(k) + " names bond pair " +
+                        std::to_string(bonds_.back().pair) + ", dem.yaml bonds.pairs has " +
+                        std::to_string(settings_.pairs.size()));
+    }
+    authority_.assign(bonds_.size(), 0);
+    if (lig_) lastStep_ = lig_->step();
+}
+
+void BondNetwork::setWetness(double wetness) {
+    if (!lig_) throw Error("setWetness before the bonds were attached to LIGGGHTS");
+    auto& lmp = lig_->lammps();
+    LAMMPS_NS::FixPropertyAtom* wet = wetnessFix(lmp);
+    if (!wet) throw Error("LIGGGHTS has no fix '" + std::string(wetnessFixId) + "'");
+    for (int i = 0; i < lmp.atom->nlocal; ++i) wet->vector_atom[i] = wetness;
+    wet->do_forward_comm();
+}
+
+BondCounts BondNetwork::counts(int pair) const {
+    BondCounts c;
+    for (const auto& b : bonds_) {
+        if (pair >= 0 && b.pair != pair) continue;
+        if (!b.intact()) {
+            ++c.broken;
+            continue;
+        }
+        ++c.intact;
+        c.meanRadius += b.radius0;
+        c.meanBreakingForce += b.tensileStrength * std::numbers::pi * b.radius0 * b.radius0;
+    }
+    if (c.intact > 0) {
+        c.meanRadius /= c.intact;
+        c.meanBreakingForce /= c.intact;
+    }
+    return c;
+}
+
+} // namespace tabletsim::dem

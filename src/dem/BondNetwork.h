@@ -1,0 +1,76 @@
+#pragma once
+// The bonds of a compact (dem.yaml bonds:), evaluated by us and applied in LIGGGHTS' own DEM
+// step: `fix external pf/callback 1 1` calls apply() in post_force of every step, after the
+// contact forces and before the final velocity update, so a bond force acts in the step whose
+// positions made it. Forces go through fix external's array, torques straight onto
+// atom->torque. Per-particle wetness lives in LIGGGHTS (`fix property/atom`, in its restart).
+//
+// Across ranks: every rank keeps every bond (a tablet has a few thousand). A bond is evaluated
+// on each rank that owns one of its particles, with the same ghost positions and velocities,
+// so both get the same numbers; the owner of the lower tag is its authority, and when LIGGGHTS
+// re-neighbours (the only time particles change rank) every rank takes the authorities' history.
+#include "dem/DemSettings.h"
+#include "dem/Liggghts.h"
+#include "dem/ParallelBond.h"
+
+#include <mpi.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace tabletsim::dem {
+
+struct BondCounts {
+    long long intact = 0, broken = 0;
+    double meanRadius = 0;        // m, intact bonds
+    double meanBreakingForce = 0; // N, dry tensile strength × area of the intact bonds
+};
+
+class BondNetwork {
+public:
+    BondNetwork(const BondSettings& settings, MPI_Comm comm);
+    BondNetwork(const BondNetwork&) = delete;
+    BondNetwork& operator=(const BondNetwork&) = delete;
+
+    // The LIGGGHTS fixes a bonded run declares before its first run (fresh or from a restart).
+    static std::vector<std::string> commands();
+    // Hooks apply() into the declared fix external; call after commands() ran.
+    void attach(Liggghts& lig);
+
+    // A bond at every touching pair of particles whose types bond (`all`: every particle, the
+    // same on every rank, e.g. gathered and broadcast), sized from its overlap now.
+    void form(const Particles& all, double time);
+    // Collective: the bonds as a binary, checksummed state file (rank 0 writes).
+    void write(const std::filesystem::path& file);
+    void read(const std::filesystem::path& file);
+
+    // Every particle's wetness (0 dry .. 1 soaked); collective.
+    void setWetness(double wetness);
+
+    const std::vector<ParallelBond>& bonds() const { return bonds_; }
+    BondCounts counts(int pair = -1) const; // pair -1: all pairs
+    const BondSettings& settings() const { return settings_; }
+    // Bonds the run broke because a partner was past the ghost cut-off (should stay 0).
+    long long lostPartners() const { return lostPartners_; }
+
+    static constexpr const char* fixId = "bonds";
+    static constexpr const char* wetnessFixId = "wetness";
+
+    // What fix external's callback runs in post_force: the bond loads onto the local particles.
+    void apply(long long step, int nlocal, double** force);
+
+private:
+    void synchronise();
+
+    BondSettings settings_;
+    MPI_Comm comm_;
+    int ranks_ = 1;
+    Liggghts* lig_ = nullptr;
+    std::vector<ParallelBond> bonds_;
+    std::vector<char> authority_; // this rank owned the bond's lower tag at the last evaluation
+    long long lastStep_ = -1;
+    long long lostPartners_ = 0;
+};
+
+} // namespace tabletsim::dem
