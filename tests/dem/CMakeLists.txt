@@ -1,5 +1,5 @@
 tabletsim_test(demTests
-  SOURCES DemSettingsTest.cpp TwoSphereTest.cpp BondTest.cpp
+  SOURCES DemSettingsTest.cpp TwoSphereTest.cpp BondTest.cpp TabletGeometryTest.cpp
   DEPENDS tabletsim::dem)
 # The pureApi tutorial's -test variant: outputs, count and mass conserved, a plastic curve,
 # restart from the poured bed, 2 ranks against 1.
