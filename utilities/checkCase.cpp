@@ -221,6 +221,18 @@ int main(int argc, char** argv) {
                   << p.particleCount << " particles, " << p.mass * 1e6
                   << " mg\n  stiffest contact: " << p.contact.branch << ", " << p.contact.seconds << " s; DEM step "
                   << p.timeStep << " s\n";
+                const dem::BondSettings& b = contents.dem->bonds;
+                o << "  bonds: " << b.type;
+                if (!b.on()) o << " (the compact holds by friction only: no tablet out of the die)\n";
+                else
+                    o << " (Potyondy & Cundall), formed at every contact at the end of the hold, radius "
+                      << b.radiusMultiplier << " x the overlap circle, damping ratio " << b.dampingRatio
+                      << "; wet strength " << b.wetStrengthFraction << " of dry at wetness " << b.fullyWetAt << '\n';
+                for (const auto& pair : b.pairs)
+                    o << "    " << contents.dem->types[pair.typeA].name << "-" << contents.dem->types[pair.typeB].name
+                      << ": E " << pair.youngsModulus << " Pa, shear/normal stiffness " << pair.shearStiffnessRatio
+                      << ", tensile " << pair.tensileStrength << " Pa, shear " << pair.shearStrength
+                      << " Pa (breaks at a strain of " << pair.tensileStrength / pair.youngsModulus << ")\n";
             } catch (const InputError& e) {
                 o << "\nCompaction (DEM): ERROR\n" << e.what() << "\n\n";
                 ++errors;

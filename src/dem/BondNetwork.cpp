@@ -21,7 +21,7 @@ namespace tabletsim::dem {
 namespace {
 
 // One row of the state file per bond (doubles; tags are exact up to 2^53).
-constexpr std::size_t columns = 19;
+constexpr std::size_t columns = 20;
 const std::string stateKind = "dem.parallelBonds";
 
 void toRow(const ParallelBond& b, double* r) {
@@ -29,7 +29,7 @@ void toRow(const ParallelBond& b, double* r) {
                                b.radiusI0,          b.radiusJ0,          b.length0,           b.normalStiffness,
                                b.shearStiffness,    b.tensileStrength,   b.shearStrength,     b.shearForce[0],
                                b.shearForce[1],     b.shearForce[2],     b.bendingMoment[0],  b.bendingMoment[1],
-                               b.bendingMoment[2],  b.twistingMoment,    b.brokenAt};
+                               b.bendingMoment[2],  b.twistingMoment,    b.brokenAt,          double(b.failure)};
     std::copy(v, v + columns, r);
 }
 
@@ -50,6 +50,7 @@ ParallelBond fromRow(const double* r) {
     b.bendingMoment = {r[14], r[15], r[16]};
     b.twistingMoment = r[17];
     b.brokenAt = r[18];
+    b.failure = static_cast<std::int32_t>(r[19]);
     return b;
 }
 
@@ -83,7 +84,7 @@ void BondNetwork::attach(Liggghts& lig) {
     lastStep_ = lig.step(); // the set-up of the next run re-evaluates this step, it does not advance
 }
 
-void BondNetwork::form(const Particles& all, double time) {
+void BondNetwork::form(const Particles& all) {
     if (!bonds_.empty()) throw Error("the bonds of this compact were formed already");
     for (const auto& [i, j] : touchingPairs(all)) {
         const BondPairSettings* s = settings_.pair(all.type[i] - 1, all.type[j] - 1);
@@ -111,7 +112,6 @@ void BondNetwork::form(const Particles& all, double time) {
         bonds_.push_back(b);
     }
     authority_.assign(bonds_.size(), 0);
-    (void)time;
 }
 
 void BondNetwork::apply(long long step, int nlocal, double** force) {
@@ -145,6 +145,7 @@ void BondNetwork::apply(long long step, int nlocal, double** force) {
             // The partner is farther than the ghost cut-off: stretched far past any strength.
             if (localI) {
                 b.brokenAt = time;
+                b.failure = ParallelBond::tensionByPull;
                 ++lostPartners_;
             }
             continue;
@@ -186,7 +187,7 @@ void BondNetwork::synchronise() {
 }
 
 void BondNetwork::write(const std::filesystem::path& file) {
-    if (ranks_ > 1) synchronise();
+    gatherState();
     int rank = 0;
     MPI_Comm_rank(comm_, &rank);
     if (rank != 0) return;
@@ -228,6 +229,7 @@ BondCounts BondNetwork::counts(int pair) const {
         if (pair >= 0 && b.pair != pair) continue;
         if (!b.intact()) {
             ++c.broken;
+            ++c.brokenBy[b.failure];
             continue;
         }
         ++c.intact;

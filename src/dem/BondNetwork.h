@@ -15,6 +15,7 @@
 
 #include <mpi.h>
 
+#include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -23,6 +24,7 @@ namespace tabletsim::dem {
 
 struct BondCounts {
     long long intact = 0, broken = 0;
+    std::array<long long, 5> brokenBy{}; // by ParallelBond::Failure
     double meanRadius = 0;        // m, intact bonds
     double meanBreakingForce = 0; // N, dry tensile strength × area of the intact bonds
 };
@@ -40,7 +42,7 @@ public:
 
     // A bond at every touching pair of particles whose types bond (`all`: every particle, the
     // same on every rank, e.g. gathered and broadcast), sized from its overlap now.
-    void form(const Particles& all, double time);
+    void form(const Particles& all);
     // Collective: the bonds as a binary, checksummed state file (rank 0 writes).
     void write(const std::filesystem::path& file);
     void read(const std::filesystem::path& file);
@@ -49,7 +51,11 @@ public:
     void setWetness(double wetness);
 
     const std::vector<ParallelBond>& bonds() const { return bonds_; }
-    BondCounts counts(int pair = -1) const; // pair -1: all pairs
+    // Collective: every rank's copy brought up to date (before counting on rank 0 or writing).
+    void gatherState() {
+        if (ranks_ > 1) synchronise();
+    }
+    BondCounts counts(int pair = -1) const; // pair -1: all pairs; of this rank's copy
     const BondSettings& settings() const { return settings_; }
     // Bonds the run broke because a partner was past the ghost cut-off (should stay 0).
     long long lostPartners() const { return lostPartners_; }

@@ -2,6 +2,7 @@
 
 #include "core/Case.h"
 #include "core/Error.h"
+#include "dem/BondNetwork.h"
 #include "geometry/Stl.h"
 #include "geometry/UspGeometry.h"
 
@@ -175,6 +176,24 @@ CompactionPlan planCompaction(const Case& c, const DemSettings& dem, const Compr
                                std::max({fall, s.punchVelocity, s.ejectionVelocity})};
         const ContactTime t = law.contactTime(dem.contact, pair);
         if (t.seconds < p.contact.seconds) p.contact = t;
+    }
+    // A bond is a spring too: its stiffest is the largest disc a pair can hold (radiusMultiplier
+    // × the smaller radius) between the lightest spheres of the two types.
+    for (const auto& pair : dem.bonds.pairs) {
+        if (!dem.bonds.on()) break;
+        const InsertClass *a = nullptr, *b = nullptr;
+        for (const auto& k : p.classes) {
+            if (k.type - 1 == pair.typeA && (!a || k.radius < a->radius)) a = &k;
+            if (k.type - 1 == pair.typeB && (!b || k.radius < b->radius)) b = &k;
+        }
+        if (!a || !b) continue;
+        const double ma = a->density * sphereVolume(a->radius), mb = b->density * sphereVolume(b->radius);
+        const double disc = dem.bonds.radiusMultiplier * std::min(a->radius, b->radius);
+        const double stiffness = pair.youngsModulus / (a->radius + b->radius) * pi * disc * disc;
+        const double seconds = pi * std::sqrt(ma * mb / (ma + mb) / stiffness);
+        if (seconds < p.contact.seconds)
+            p.contact = {seconds, "parallel bond " + dem.types[pair.typeA].name + "-" + dem.types[pair.typeB].name +
+                                      " k_n*A up to " + num(stiffness) + " N/m"};
     }
     const double limit = p.contact.seconds / minStepsPerContact;
     if (s.timeStep > 0) {
@@ -352,6 +371,8 @@ std::vector<std::string> setupCommands(const CompactionPlan& p, const DemSetting
                         std::to_string(total) + " region fill ntry_mc 10000");
         }
     }
+    if (dem.bonds.on())
+        for (const auto& cmd : BondNetwork::commands()) c.push_back(cmd);
     c.push_back("fix integrate all nve/sphere");
     c.push_back("thermo_style custom step atoms ke");
     c.push_back("thermo_modify lost ignore norm no");

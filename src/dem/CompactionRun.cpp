@@ -7,9 +7,11 @@
 #include "core/Error.h"
 #include "core/Log.h"
 #include "core/TimeName.h"
+#include "dem/BondNetwork.h"
 #include "dem/Heckel.h"
 #include "dem/Liggghts.h"
 #include "dem/ParticleContacts.h"
+#include "dem/TabletGeometry.h"
 #include "io/Checksum.h"
 #include "io/CsvWriter.h"
 #include "io/PvdCollection.h"
@@ -116,6 +118,7 @@ public:
             o << "\nContinuing from the poured bed in compaction/" << from->folder.filename().string() << " (t = " << t_
               << " s)\n";
             lig.commands(setupCommands(p_, dem_, s_, work_, from->folder / "liggghts.restart"));
+            attachBonds();
             if (!dem_.liggghtsCommands.empty()) lig.commands(dem_.liggghtsCommands);
             restartCsv(t_);
             const Particles all = lig.gather();
@@ -130,6 +133,7 @@ public:
             checkCount("restart");
         } else {
             lig.commands(setupCommands(p_, dem_, s_, work_));
+            attachBonds();
             if (!dem_.liggghtsCommands.empty()) {
                 o << "Pass-through LIGGGHTS commands from system/dem.yaml liggghts:\n";
                 lig.commands(dem_.liggghtsCommands);
@@ -173,6 +177,7 @@ public:
         press();
         writeFolder("pressed");
         hold();
+        formBonds();
         unload();
         checkCount("press");
         eject();
@@ -204,7 +209,48 @@ private:
                 "die wall radial pressure [Pa]",
                 "upper punch pressure [MPa]",
                 "solid fraction [-]",
-                "phase [-]"};
+                "phase [-]",
+                "broken bonds [-]"};
+    }
+
+    void attachBonds() {
+        if (!dem_.bonds.on()) return;
+        bonds_ = std::make_unique<BondNetwork>(dem_.bonds, comm_);
+        bonds_->attach(*lig_);
+    }
+
+    // Bonds at the contacts of the compact as it stands at the end of the hold, each sized from
+    // its overlap there (the plastic contact the pressure made).
+    void formBonds() {
+        if (!bonds_) return;
+        bonds_->form(lig_->gatherAll());
+        auto& o = Log::out();
+        const BondCounts all = bonds_->counts();
+        o << "Bonds (" << dem_.bonds.type << "): " << all.intact << " formed at the contacts of the compact, mean radius "
+          << all.meanRadius * 1e6 << " um, mean breaking force " << all.meanBreakingForce << " N\n";
+        for (std::size_t k = 0; k < dem_.bonds.pairs.size(); ++k) {
+            const auto& pair = dem_.bonds.pairs[k];
+            const BondCounts c = bonds_->counts(static_cast<int>(k));
+            o << "  " << dem_.types[pair.typeA].name << "-" << dem_.types[pair.typeB].name << ": " << c.intact
+              << " bonds, mean radius " << c.meanRadius * 1e6 << " um, mean breaking force " << c.meanBreakingForce
+              << " N\n";
+        }
+        o << std::flush;
+    }
+
+    long long brokenBonds() {
+        if (!bonds_) return 0;
+        bonds_->gatherState();
+        return bonds_->counts().broken;
+    }
+
+    // The compact in the die once the upper punch came free: the envelope and solid fraction
+    // the ejected tablet is compared with.
+    void measureInDie() {
+        const Particles all = lig_->gather();
+        if (rank_ != 0) return;
+        inDieEnvelope_ = envelopeFromSurfaces(all.x, all.radius, {});
+        inDie_ = dem::solidFraction(all.x, all.radius, {}, inDieEnvelope_);
     }
 
     double residualFraction() const {
@@ -264,9 +310,11 @@ private:
         smp.wallPressure = fx / (2.0 * 2.0 * p_.dieRadius * h);
         smp.upperPressure_MPa = smp.upperForce / dieArea() * 1e-6;
         smp.solidFraction = upperPresent ? solidFraction(zUpper_ - zLower_) : 0.0;
+        const long long broken = brokenBonds(); // collective
         if (csv_)
             csv_->row({smp.time, smp.displacement, smp.upperForce, smp.lowerForce, smp.wallPressure,
-                       smp.upperPressure_MPa, smp.solidFraction, static_cast<double>(static_cast<int>(phase))});
+                       smp.upperPressure_MPa, smp.solidFraction, static_cast<double>(static_cast<int>(phase)),
+                       static_cast<double>(broken)});
         if (progress) {
             lastProgress_ = std::chrono::steady_clock::now();
             Log::out() << "  " << phaseName(phase) << ": t = " << t_ << " s, step " << lig_->step() << ", displacement "
@@ -396,6 +444,7 @@ private:
                 free = true;
                 freedAt = zUpper_;
                 summary_.residualDisplacement = smp.displacement;
+                measureInDie();
             }
         }
     }
@@ -425,6 +474,7 @@ private:
         path.resize(length);
         MPI_Bcast(path.data(), length, MPI_CHAR, 0, comm_);
         lig_->execute("write_restart " + (fs::path(path) / "liggghts.restart").string());
+        if (bonds_ && !bonds_->bonds().empty()) bonds_->write(fs::path(path) / "bonds.state");
         const Particles all = lig_->gather();
         if (tablet) measureTablet(all);
         if (rank_ != 0) return {};
@@ -439,6 +489,7 @@ private:
                                                  {"coordination [-]", 1, std::span<const std::int32_t>(z)}};
         io::writeParticles(writer->path() / "particles.vtp", all.x, arrays);
         writer->addStateFile("liggghts.restart");
+        if (bonds_ && !bonds_->bonds().empty()) writer->addStateFile("bonds.state");
         if (tablet) writeTablet(writer->path() / "tablet.yaml", all, z);
         io::TimeInfo info;
         info.time = t_;
@@ -467,7 +518,6 @@ private:
     // The tablet is what stands on the lower punch; a particle that rolled off lies on the floor.
     void measureTablet(const Particles& all) {
         if (rank_ != 0) return;
-        double top = -1e300, radial = 0;
         summary_.particleCount = 0;
         summary_.mass = 0;
         onTablet_.assign(all.size(), 0);
@@ -476,22 +526,61 @@ private:
             onTablet_[i] = 1;
             ++summary_.particleCount;
             summary_.mass += all.mass[i];
-            top = std::max(top, all.x[3 * i + 2] + all.radius[i]);
-            radial = std::max(radial, std::hypot(all.x[3 * i], all.x[3 * i + 1]) + all.radius[i]);
         }
         offTablet_ = static_cast<long long>(all.size()) - summary_.particleCount;
         if (offTablet_ > 0)
-            Log::warning(std::to_string(offTablet_) +
-                         " particles rolled off the ejected tablet (the contact model holds no "
-                         "cohesion to keep them): tablet.yaml counts the " +
+            Log::warning(std::to_string(offTablet_) + " particles rolled off the ejected tablet: tablet.yaml counts the " +
                          std::to_string(summary_.particleCount) + " on the lower punch");
-        summary_.height = top - zLower_;
-        diameter_ = 2.0 * radial;
-        double volume = 0;
-        for (std::size_t i = 0; i < all.size(); ++i)
-            if (onTablet_[i]) volume += 4.0 / 3.0 * pi * std::pow(all.radius[i], 3);
-        summary_.solidFraction = volume / (pi * radial * radial * summary_.height);
+        // The envelope from the particle surfaces, the solid fraction from the union of the spheres.
+        envelope_ = envelopeFromSurfaces(all.x, all.radius, onTablet_);
+        solid_ = dem::solidFraction(all.x, all.radius, onTablet_, envelope_);
+        summary_.height = envelope_.height;
+        diameter_ = 2.0 * envelope_.radius;
+        summary_.solidFraction = solid_.honest;
         summary_.elasticRecovery = (summary_.height - summary_.minHeight) / summary_.minHeight;
+        // A compact that lost its shape out of the die is a powder heap, whatever held it inside.
+        const double widening = diameter_ / (2.0 * p_.dieRadius) - 1.0;
+        const double loosening = inDie_.honest > 0 ? 1.0 - solid_.honest / inDie_.honest : 0.0;
+        heap_ = widening > maxTabletWidening || loosening > maxTabletLoosening;
+        if (heap_) {
+            std::ostringstream m;
+            m << "the ejected compact is a powder heap, not a tablet: " << 100 * widening
+              << " % wider than the die (a tablet: under " << 100 * maxTabletWidening << " %), solid fraction "
+              << solid_.honest << " against " << inDie_.honest << " in the die (a tablet keeps it within "
+              << 100 * maxTabletLoosening << " %)"
+              << (bonds_ ? ": its bonds do not hold it (raise bonds.pairs tensileStrength, or press harder)"
+                         : ": nothing holds it (dem.yaml bonds: {type: parallel})");
+            Log::warning(m.str());
+        }
+    }
+
+    void writeBonds(YAML::Emitter& e) const {
+        e << YAML::Key << "bonds" << YAML::Value << YAML::BeginMap << YAML::Key << "model" << YAML::Value
+          << dem_.bonds.type;
+        if (bonds_) {
+            const BondCounts all = bonds_->counts();
+            e << YAML::Key << "file" << YAML::Value << "bonds.state" << YAML::Key << "intact" << YAML::Value
+              << all.intact << YAML::Key << "broken" << YAML::Value << all.broken
+              << YAML::Comment("since they formed at the end of the hold") << YAML::Key << "brokenBy" << YAML::Value
+              << YAML::Flow << YAML::BeginMap << YAML::Key << "pull" << YAML::Value << all.brokenBy[1] << YAML::Key
+              << "bending" << YAML::Value << all.brokenBy[2] << YAML::Key << "sliding" << YAML::Value
+              << all.brokenBy[3] << YAML::Key << "twist" << YAML::Value << all.brokenBy[4] << YAML::EndMap << YAML::Key << "meanRadius"
+              << YAML::Value << all.meanRadius << YAML::Comment("m, intact bonds") << YAML::Key
+              << "meanBreakingForce" << YAML::Value << all.meanBreakingForce
+              << YAML::Comment("N, dry tensile strength x area, intact bonds") << YAML::Key << "pairs" << YAML::Value
+              << YAML::BeginSeq;
+            for (std::size_t k = 0; k < dem_.bonds.pairs.size(); ++k) {
+                const auto& pair = dem_.bonds.pairs[k];
+                const BondCounts c = bonds_->counts(static_cast<int>(k));
+                e << YAML::BeginMap << YAML::Key << "types" << YAML::Value << YAML::Flow << YAML::BeginSeq
+                  << dem_.types[pair.typeA].name << dem_.types[pair.typeB].name << YAML::EndSeq << YAML::Key
+                  << "intact" << YAML::Value << c.intact << YAML::Key << "broken" << YAML::Value << c.broken
+                  << YAML::Key << "meanRadius" << YAML::Value << c.meanRadius << YAML::Key << "meanBreakingForce"
+                  << YAML::Value << c.meanBreakingForce << YAML::EndMap;
+            }
+            e << YAML::EndSeq;
+        }
+        e << YAML::EndMap;
     }
 
     void writeTablet(const fs::path& file, const Particles& all, const std::vector<std::int32_t>& z) {
@@ -524,8 +613,22 @@ private:
         e << YAML::EndSeq;
         e << YAML::Key << "apiMass" << YAML::Value << apiMass << YAML::Comment("kg, the label claim");
         e << YAML::Key << "height" << YAML::Value << summary_.height << YAML::Comment("m, after ejection");
-        e << YAML::Key << "diameter" << YAML::Value << diameter_ << YAML::Comment("m");
-        e << YAML::Key << "solidFraction" << YAML::Value << summary_.solidFraction;
+        e << YAML::Key << "form" << YAML::Value << (heap_ ? "powderHeap" : "tablet")
+          << YAML::Comment("powderHeap: out of the die it widened by more than 10 % or loosened by more than 15 %");
+        e << YAML::Key << "diameter" << YAML::Value << diameter_
+          << YAML::Comment("m, of the envelope read off the particle surfaces (median over the rim)");
+        e << YAML::Key << "envelope" << YAML::Value << YAML::BeginMap << YAML::Key << "radius" << YAML::Value
+          << envelope_.radius << YAML::Key << "bottom" << YAML::Value << envelope_.bottom << YAML::Key << "top"
+          << YAML::Value << envelope_.top << YAML::EndMap;
+        e << YAML::Key << "solidFraction" << YAML::Value << summary_.solidFraction
+          << YAML::Comment("union of the spheres (overlaps once) inside the envelope / envelope volume");
+        e << YAML::Key << "nominalSolidFraction" << YAML::Value << solid_.nominal
+          << YAML::Comment("sum of the sphere volumes / envelope volume (overlaps counted twice)");
+        e << YAML::Key << "solidFractionInDie" << YAML::Value << inDie_.honest
+          << YAML::Comment("the same in the die once the upper punch came free");
+        e << YAML::Key << "diameterInDie" << YAML::Value << 2.0 * inDieEnvelope_.radius << YAML::Comment("m");
+        e << YAML::Key << "heightInDie" << YAML::Value << inDieEnvelope_.height << YAML::Comment("m");
+        writeBonds(e);
         e << YAML::Key << "pouredSolidFraction" << YAML::Value << solidFraction(bedTop_)
           << YAML::Comment("of the bed before pressing, to its highest particle");
         e << YAML::Key << "solidFractionAtMaximumForce" << YAML::Value << summary_.maxSolidFraction
@@ -627,6 +730,12 @@ private:
     long long chunk_ = 1;
     Liggghts* lig_ = nullptr;
     std::unique_ptr<io::CsvWriter> csv_;
+    // A compact out of the die that widens or loosens more than this is a powder heap.
+    static constexpr double maxTabletWidening = 0.10, maxTabletLoosening = 0.15;
+    std::unique_ptr<BondNetwork> bonds_;
+    TabletEnvelope inDieEnvelope_, envelope_;
+    SolidFraction inDie_, solid_;
+    bool heap_ = false;
     double t_ = 0, zUpper_ = 0, zUpper0_ = 0, zLower_ = 0, vUpper_ = 0, vLower_ = 0, bedTop_ = 0, diameter_ = 0;
     double contactDisplacement_ = -1;
     std::string input_ = "none";

@@ -51,6 +51,8 @@ public:
     long long step() const;
     // Collective; the result is complete on rank 0 only (other ranks get their own particles).
     Particles gather() const;
+    // Collective; every rank gets every particle, ordered by tag.
+    Particles gatherAll() const;
     // Collective reductions over the local particles.
     double maxSpeed() const;
     double rmsSpeed() const;

@@ -79,11 +79,15 @@ BondLoad evaluate(ParallelBond& b, const BondBody& i, const BondBody& j, double 
     const double compression = kn * (b.length0 - distance); // N, > 0 pushes apart
 
     // P&C eq. 10: the largest stresses on the rim.
-    load.tensileStress = -compression / area + norm(b.bendingMoment) * R / inertia;
-    load.shearStress = norm(b.shearForce) / area + std::abs(b.twistingMoment) * R / polar;
-    if (load.tensileStress >= strengthFactor * b.tensileStrength ||
-        load.shearStress >= strengthFactor * b.shearStrength) {
+    const double pull = -compression / area, bending = norm(b.bendingMoment) * R / inertia;
+    const double sliding = norm(b.shearForce) / area, twist = std::abs(b.twistingMoment) * R / polar;
+    load.tensileStress = pull + bending;
+    load.shearStress = sliding + twist;
+    const bool tension = load.tensileStress >= strengthFactor * b.tensileStrength;
+    if (tension || load.shearStress >= strengthFactor * b.shearStrength) {
         b.brokenAt = time;
+        b.failure = tension ? (pull >= bending ? ParallelBond::tensionByPull : ParallelBond::tensionByBending)
+                            : (sliding >= twist ? ParallelBond::shearBySliding : ParallelBond::shearByTwist);
         b.shearForce = b.bendingMoment = Vector{};
         b.twistingMoment = 0;
         load.broke = true;

@@ -25,6 +25,9 @@ struct ParallelBond {
     Vector bendingMoment{}; // N·m, perpendicular to the axis
     double twistingMoment = 0; // N·m, about the axis (from I to J)
     double brokenAt = -1;   // s; negative while intact
+    // How it broke: the stress past its strength, and which part of it was the larger.
+    enum Failure : std::int32_t { none = 0, tensionByPull = 1, tensionByBending = 2, shearBySliding = 3, shearByTwist = 4 };
+    std::int32_t failure = none;
     bool intact() const { return brokenAt < 0; }
 };
 

@@ -11,6 +11,7 @@
 #include <lammps.h>
 
 #include <gtest/gtest.h>
+#include "MpiEnvironment.h"
 #include <mpi.h>
 
 #include <cmath>
@@ -27,15 +28,6 @@ using std::numbers::pi;
 
 namespace {
 
-struct MpiEnvironment : ::testing::Environment {
-    void SetUp() override {
-        int init = 0;
-        MPI_Initialized(&init);
-        if (!init) MPI_Init(nullptr, nullptr);
-    }
-    void TearDown() override { MPI_Finalize(); }
-};
-const auto* const mpiEnvironment = ::testing::AddGlobalTestEnvironment(new MpiEnvironment);
 
 constexpr double radius = 5e-4, density = 2540, youngs = 6.13e6;
 // The contacts are made soft (Hertz with this modulus) so that what moves the spheres is the bond.
@@ -237,7 +229,7 @@ TEST(BondInLiggghts, TwoParticleStiffnessAndBreakingForce) {
     const double overlap = 1e-6, d0 = 2 * radius - overlap;
     const BondSettings s = settings(1, {{0, 0, 2e4}});
     Bonded b = bonded(scratch, {-0.5 * d0, 0.5 * d0}, {1, 1}, s, 1e-7, false);
-    b.bonds->form(b.lig->gather(), 0.0);
+    b.bonds->form(b.lig->gather());
     ASSERT_EQ(b.bonds->bonds().size(), 1u);
     // The circle where the spheres overlap: a² = r² − (d0/2)².
     const double R = std::sqrt(radius * radius - 0.25 * d0 * d0), area = pi * R * R;
@@ -274,7 +266,7 @@ TEST(BondInLiggghts, ChainOfThreeBreaksAtItsWeakestBond) {
     const BondSettings s = settings(3, {{0, 1, 4e4}, {1, 2, 2e4}});
     Bonded b = bonded(scratch, {-d0, 0.0, d0}, {1, 2, 3}, s, 1e-7, true);
     b.lig->commands({"group ends id 1 3", "fix holdEnds ends setforce 0.0 0.0 0.0"});
-    b.bonds->form(b.lig->gather(), 0.0);
+    b.bonds->form(b.lig->gather());
     ASSERT_EQ(b.bonds->bonds().size(), 2u);
     auto& a = *b.lig->lammps().atom;
     b.lig->run(0, true);
@@ -298,7 +290,7 @@ TEST(BondInLiggghts, ForcesActInTheStepWhosePositionsMadeThem) {
     const double overlap = 2e-5, d0 = 2 * radius - overlap;
     const BondSettings s = settings(1, {{0, 0, 1e30}});
     Bonded b = bonded(scratch, {-0.5 * d0, 0.5 * d0}, {1, 1}, s, 1e-7, true);
-    b.bonds->form(b.lig->gather(), 0.0);
+    b.bonds->form(b.lig->gather());
     // Pull apart quickly so that the positions change noticeably over one step.
     auto& a = *b.lig->lammps().atom;
     place(*b.lig, 1, -0.5 * d0 - 2e-5);
@@ -324,7 +316,7 @@ TEST(BondInLiggghts, RestartContinuesBitForBit) {
     const auto start = [&](Bonded& b) {
         auto& a = *b.lig->lammps().atom;
         a.x[a.map(3)][1] = 0.3 * radius;
-        b.bonds->form(b.lig->gather(), 0.0);
+        b.bonds->form(b.lig->gather());
         const double v[3][3] = {{0.1, 0.2, -0.1}, {-0.1, 0.0, 0.3}, {0.05, -0.2, 0.1}};
         for (int t = 1; t <= 3; ++t)
             for (int d = 0; d < 3; ++d) {

@@ -159,3 +159,52 @@ TEST(DemSettings, PercentilesBecomeFiveEqualMassClasses) {
     EXPECT_DOUBLE_EQ(c[2].first, 2e-4);
     EXPECT_DOUBLE_EQ(c.back().first, 4e-4);
 }
+
+TEST(DemSettings, BondSettingsAreCheckedAtTheirKey) {
+    // Defaults: parallel bonds between api particles, wet strength 0.14 of dry.
+    const Planned p = plan("format: 1\n", cylinder);
+    ASSERT_TRUE(p.dem.bonds.on());
+    ASSERT_EQ(p.dem.bonds.pairs.size(), 1u);
+    EXPECT_NE(p.dem.bonds.pair(0, 0), nullptr);
+    EXPECT_DOUBLE_EQ(p.dem.bonds.wetStrengthFraction, 0.14);
+    // An unknown model lists the known ones.
+    std::string e = errorOf([] { plan("format: 1\nbonds: {type: paralel}\n", cylinder); });
+    EXPECT_NE(e.find("bonds.type"), std::string::npos) << e;
+    EXPECT_NE(e.find("parallel"), std::string::npos) << e;
+    // A pair naming a type that does not exist lists the types.
+    e = errorOf([] {
+        plan("format: 1\nbonds:\n  type: parallel\n  pairs:\n    - {types: [api, exc], youngsModulus: 1.0e6, "
+             "shearStiffnessRatio: 0.4, tensileStrength: 1.0e4, shearStrength: 1.0e4}\n",
+             cylinder);
+    });
+    EXPECT_NE(e.find("system/dem.yaml:5"), std::string::npos) << e;
+    EXPECT_NE(e.find("api"), std::string::npos) << e;
+    // A pair given twice, and a strength that is not positive.
+    e = errorOf([] {
+        plan("format: 1\nbonds:\n  pairs:\n    - {types: [api, api], youngsModulus: 1.0e6, shearStiffnessRatio: 0.4, "
+             "tensileStrength: 1.0e4, shearStrength: 1.0e4}\n    - {types: [api, api], youngsModulus: 1.0e6, "
+             "shearStiffnessRatio: 0.4, tensileStrength: 1.0e4, shearStrength: 1.0e4}\n",
+             cylinder);
+    });
+    EXPECT_NE(e.find("given twice"), std::string::npos) << e;
+    e = errorOf([] {
+        plan("format: 1\nbonds:\n  pairs:\n    - {types: [api, api], youngsModulus: 1.0e6, shearStiffnessRatio: 0.4, "
+             "tensileStrength: 0, shearStrength: 1.0e4}\n",
+             cylinder);
+    });
+    EXPECT_NE(e.find("tensileStrength"), std::string::npos) << e;
+    // No bonds: the keys of the parallel model are not needed.
+    EXPECT_FALSE(plan("format: 1\nbonds: {type: none}\n", cylinder).dem.bonds.on());
+}
+
+TEST(DemSettings, StiffBondsShortenTheStep) {
+    // A bond of the largest disc (the smaller radius) with E = 1e9 Pa: k = E/(2r)·π r² = 7.9e5 N/m,
+    // stiffer than the EEPA unloading branch (4.2e4 N/m), so it sets the step.
+    const Planned p = plan("format: 1\nbonds:\n  pairs:\n    - {types: [api, api], youngsModulus: 1.0e9, "
+                           "shearStiffnessRatio: 0.4, tensileStrength: 1.0e4, shearStrength: 1.0e4}\n",
+                           cylinder);
+    const double m = 2540 * 4.0 / 3.0 * std::numbers::pi * std::pow(5e-4, 3);
+    const double k = 1e9 / 1e-3 * std::numbers::pi * 2.5e-7;
+    EXPECT_NEAR(p.plan.contact.seconds, std::numbers::pi * std::sqrt(0.5 * m / k), 1e-15);
+    EXPECT_NE(p.plan.contact.branch.find("parallel bond api-api"), std::string::npos) << p.plan.contact.branch;
+}

@@ -8,6 +8,7 @@
 #include <lammps.h>
 
 #include <gtest/gtest.h>
+#include "MpiEnvironment.h"
 #include <mpi.h>
 
 #include <cmath>
@@ -23,15 +24,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct MpiEnvironment : ::testing::Environment {
-    void SetUp() override {
-        int init = 0;
-        MPI_Initialized(&init);
-        if (!init) MPI_Init(nullptr, nullptr);
-    }
-    void TearDown() override { MPI_Finalize(); }
-};
-const auto* const mpiEnvironment = ::testing::AddGlobalTestEnvironment(new MpiEnvironment);
 
 constexpr double radius = 5e-4, density = 2540, youngs = 6.13e6, poisson = 0.225;
 

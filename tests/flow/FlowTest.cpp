@@ -8,6 +8,7 @@
 #include "lbm/StreamCollide.h"
 
 #include <gtest/gtest.h>
+#include "MpiEnvironment.h"
 #include <mpi.h>
 
 #include <cmath>
@@ -19,13 +20,6 @@ using namespace tabletsim::flow;
 
 namespace {
 
-// MPI_Init before the first test and MPI_Finalize after the last, with gtest_main's main.
-class MpiEnvironment : public ::testing::Environment {
-public:
-    void SetUp() override { MPI_Init(nullptr, nullptr); }
-    void TearDown() override { MPI_Finalize(); }
-};
-const auto* const mpi = ::testing::AddGlobalTestEnvironment(new MpiEnvironment);
 
 // The USP vessel at 4 mm cells, 50 rpm, water at 37 °C, the operator named with Smagorinsky LES.
 FlowSetup vesselAt4mm(const std::string& collision, bool fp64) {
