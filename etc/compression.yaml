@@ -22,9 +22,17 @@ unloading:
   velocity: 0.25              # m/s
 ejection:
   velocity: 0.5               # m/s of the lower punch
+  acceleration: 50.0          # m/s²: it speeds up at this and slows down at 0.9 g to stop at the die top,
+                              # so the tablet stays on it; a sudden start sends a wave through the soft
+                              # compact that breaks its bonds (docs/compaction.md)
 dieWall:
   lubricated: false           # true: a frictionless wall
   friction: 0.3               # particle–wall friction when not lubricated
 timeStep: auto                # s, or auto: contact time of the stiffest branch / stepsPerContact
 stepsPerContact: 20           # auto only; a given timeStep must allow at least 10
 sampleInterval: 1.0e-4        # s of DEM time between rows of punch.csv
+diametralTest:                # strengthTest: the ejected tablet between two platens closing across its
+                              # diameter (Fell & Newton 1970): tensile strength 2F/(pi D h) at the peak force
+  platenVelocity: 0.01        # m/s, each platen (slow against the tablet's elastic waves)
+  failureDrop: 0.5            # failed once the force falls below this fraction of its peak
+  maxPlatenTravel: 0.1        # of the diameter, each platen: the test stops there unbroken

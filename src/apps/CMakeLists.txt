@@ -4,3 +4,6 @@ target_link_libraries(compactTablet PRIVATE tabletsim::dem tabletsim::core)
 
 add_executable(spinUpFlow spinUpFlow.cpp)
 target_link_libraries(spinUpFlow PRIVATE tabletsim::flow tabletsim::core)
+
+add_executable(strengthTest strengthTest.cpp)
+target_link_libraries(strengthTest PRIVATE tabletsim::dem tabletsim::core)

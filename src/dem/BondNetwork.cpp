@@ -112,6 +112,33 @@ void BondNetwork::form(const Particles& all) {
         bonds_.push_back(b);
     }
     authority_.assign(bonds_.size(), 0);
+    peak_.assign(bonds_.size(), 0.0);
+    now_.assign(bonds_.size(), {});
+}
+
+BondNetwork::LoadNow BondNetwork::loadsNow() const {
+    // Each bond's from the rank that owns its lower tag (the others hold zeros).
+    std::vector<double> flat(4 * now_.size()), sum(flat.size());
+    for (std::size_t k = 0; k < now_.size(); ++k)
+        for (int c = 0; c < 4; ++c) flat[4 * k + c] = authority_[k] ? now_[k][c] : 0.0;
+    MPI_Allreduce(flat.data(), sum.data(), static_cast<int>(flat.size()), MPI_DOUBLE, MPI_SUM, comm_);
+    LoadNow l;
+    for (std::size_t k = 0; k < now_.size(); ++k) {
+        if (!bonds_[k].intact()) continue;
+        l.pull.push_back(sum[4 * k]);
+        l.bending.push_back(sum[4 * k + 1]);
+        l.sliding.push_back(sum[4 * k + 2]);
+        l.twist.push_back(sum[4 * k + 3]);
+    }
+    return l;
+}
+
+std::vector<double> BondNetwork::peakLoads() const {
+    std::vector<double> peak(peak_.size());
+    MPI_Allreduce(peak_.data(), peak.data(), static_cast<int>(peak.size()), MPI_DOUBLE, MPI_MAX, comm_);
+    for (std::size_t k = 0; k < bonds_.size(); ++k)
+        if (!bonds_[k].intact()) peak[k] = std::max(peak[k], 1.0);
+    return peak;
 }
 
 void BondNetwork::apply(long long step, int nlocal, double** force) {
@@ -156,6 +183,11 @@ void BondNetwork::apply(long long step, int nlocal, double** force) {
             factor = 1.0 - weakening * std::min(1.0, std::max(0.0, w) / settings_.fullyWetAt);
         }
         const BondLoad load = evaluate(b, body(i), body(j), dt, factor, settings_.dampingRatio, time);
+        peak_[n] = std::max({peak_[n], load.tensileStress / (factor * b.tensileStrength),
+                             load.shearStress / (factor * b.shearStrength)});
+        if (localI)
+            now_[n] = {load.pullStress / (factor * b.tensileStrength), load.bendingStress / (factor * b.tensileStrength),
+                       load.slidingStress / (factor * b.shearStrength), load.twistStress / (factor * b.shearStrength)};
         if (load.broke) continue;
         if (localI)
             for (int k = 0; k < 3; ++k) {
@@ -211,6 +243,8 @@ void BondNetwork::read(const std::filesystem::path& file) {
                         std::to_string(settings_.pairs.size()));
     }
     authority_.assign(bonds_.size(), 0);
+    peak_.assign(bonds_.size(), 0.0);
+    now_.assign(bonds_.size(), {});
     if (lig_) lastStep_ = lig_->step();
 }
 

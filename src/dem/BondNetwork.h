@@ -56,6 +56,14 @@ public:
         if (ranks_ > 1) synchronise();
     }
     BondCounts counts(int pair = -1) const; // pair -1: all pairs; of this rank's copy
+    // Collective: per bond, the largest of tensile/strength and shear/strength it carried since
+    // it formed (1 for a broken one), on every rank: how near the compact came to breaking.
+    std::vector<double> peakLoads() const;
+    // Collective: the same for the last step only (tensile and shear parts apart), intact bonds.
+    struct LoadNow {
+        std::vector<double> pull, bending, sliding, twist; // stress / strength
+    };
+    LoadNow loadsNow() const;
     const BondSettings& settings() const { return settings_; }
     // Bonds the run broke because a partner was past the ghost cut-off (should stay 0).
     long long lostPartners() const { return lostPartners_; }
@@ -75,6 +83,8 @@ private:
     Liggghts* lig_ = nullptr;
     std::vector<ParallelBond> bonds_;
     std::vector<char> authority_; // this rank owned the bond's lower tag at the last evaluation
+    std::vector<double> peak_;    // largest load / strength seen here (diagnostic, not in the state)
+    std::vector<std::array<double, 4>> now_; // pull, bending, sliding, twist / strength at the last step
     long long lastStep_ = -1;
     long long lostPartners_ = 0;
 };

@@ -249,25 +249,10 @@ void writeMeshes(const CompactionPlan& p, const fs::path& dir) {
     writeStl(dir / "punch.stl", punch, StlFormat::ascii);
 }
 
-std::vector<std::string> setupCommands(const CompactionPlan& p, const DemSettings& dem, const CompressionSettings& s,
-                                       const fs::path& meshDir, const fs::path& restart) {
+ContactCommands contactCommands(const CompactionPlan& p, const DemSettings& dem, const CompressionSettings& s) {
     const int types = p.punchType;
-    // Wide enough that a particle rolling off the ejected tablet lands on the floor beside the die.
-    const double L = 3.0 * p.dieRadius;
-    // Room for the ejected tablet and the punch lifted above it.
-    const double zTop =
-        std::max({p.feedTop + p.feedShift, p.upperPark, 2.0 * p.dieDepth}) + 0.2 * p.dieDepth + 4.0 * p.maxRadius;
-    std::vector<std::string> c{"atom_style granular", "atom_modify map array",      "boundary f f f",
-                               "newton off",          "communicate single vel yes", "units si"};
-    if (restart.empty()) {
-        c.push_back("region domain block " + num(-L) + " " + num(L) + " " + num(-L) + " " + num(L) + " " +
-                    num(-4.0 * p.maxRadius) + " " + num(zTop) + " units box");
-        c.push_back("create_box " + std::to_string(types) + " domain");
-    } else {
-        c.push_back("read_restart " + restart.string());
-    }
-    c.push_back("neighbor " + num(p.minRadius) + " bin");
-    c.push_back("neigh_modify delay 0");
+    ContactCommands out;
+    auto& c = out.properties;
     // Per-type material values: particle types from dem.yaml, then die wall and punches
     // (as stiff as the stiffest particle material, so the walls do not shorten the step).
     std::vector<const Material*> mat;
@@ -315,12 +300,36 @@ std::vector<std::string> setupCommands(const CompactionPlan& p, const DemSetting
         cohesion = " cohesion " + dem.contact.cohesion;
         c.push_back(pairProperty("mCoh", "cohesionEnergyDensity", types, dem.contact.cohesionEnergyDensity));
     }
-    const std::string model =
-        "model " + law.liggghtsModel() + " tangential history" + cohesion + " rolling_friction cdt";
-    const std::string settings =
-        law.liggghtsSettings(dem.contact).empty() ? "" : " " + law.liggghtsSettings(dem.contact);
-    c.push_back("pair_style gran " + model + settings);
+    out.model = "model " + law.liggghtsModel() + " tangential history" + cohesion + " rolling_friction cdt";
+    out.settings = law.liggghtsSettings(dem.contact).empty() ? "" : " " + law.liggghtsSettings(dem.contact);
+    c.push_back("pair_style gran " + out.model + out.settings);
     c.push_back("pair_coeff * *");
+    return out;
+}
+
+std::vector<std::string> setupCommands(const CompactionPlan& p, const DemSettings& dem, const CompressionSettings& s,
+                                       const fs::path& meshDir, const fs::path& restart) {
+    const int types = p.punchType;
+    // Wide enough that a particle rolling off the ejected tablet lands on the floor beside the die.
+    const double L = 3.0 * p.dieRadius;
+    // Room for the ejected tablet and the punch lifted above it.
+    const double zTop =
+        std::max({p.feedTop + p.feedShift, p.upperPark, 2.0 * p.dieDepth}) + 0.2 * p.dieDepth + 4.0 * p.maxRadius;
+    std::vector<std::string> c{"atom_style granular", "atom_modify map array",      "boundary f f f",
+                               "newton off",          "communicate single vel yes", "units si"};
+    if (restart.empty()) {
+        c.push_back("region domain block " + num(-L) + " " + num(L) + " " + num(-L) + " " + num(L) + " " +
+                    num(-4.0 * p.maxRadius) + " " + num(zTop) + " units box");
+        c.push_back("create_box " + std::to_string(types) + " domain");
+    } else {
+        c.push_back("read_restart " + restart.string());
+    }
+    c.push_back("neighbor " + num(p.minRadius) + " bin");
+    c.push_back("neigh_modify delay 0");
+    const ContactCommands contact = contactCommands(p, dem, s);
+    c.insert(c.end(), contact.properties.begin(), contact.properties.end());
+    const std::string& model = contact.model;
+    const std::string& settings = contact.settings;
     c.push_back("timestep " + num(p.timeStep));
     c.push_back("fix gravity all gravity " + num(gravity) + " vector 0.0 0.0 -1.0");
     const auto mesh = [&](const std::string& id, const std::string& file, int type, bool stress,

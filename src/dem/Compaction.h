@@ -59,6 +59,15 @@ CompactionPlan planCompaction(const Case& c, const DemSettings& dem, const Compr
 std::vector<std::string> setupCommands(const CompactionPlan& plan, const DemSettings& dem,
                                        const CompressionSettings& compression, const std::filesystem::path& meshDir,
                                        const std::filesystem::path& restart = {});
+// The per-type material properties and the pair style (particle types, then die wall and punch
+// types), as setupCommands() gives them: for any run that continues from a compaction restart.
+struct ContactCommands {
+    std::vector<std::string> properties; // fix property/global ..., pair_style, pair_coeff
+    std::string model, settings;         // for fix wall/gran: "model ... " and its on/off settings
+};
+ContactCommands contactCommands(const CompactionPlan& plan, const DemSettings& dem,
+                                const CompressionSettings& compression);
+
 // Writes the meshes the commands read: dieA/dieB (wall halves x >= 0, x < 0), feed, punch.
 void writeMeshes(const CompactionPlan& plan, const std::filesystem::path& meshDir);
 

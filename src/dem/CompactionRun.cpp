@@ -36,6 +36,8 @@ using std::numbers::pi;
 
 namespace {
 
+constexpr double gravity = 9.81; // m/s², as in the set-up (Compaction.cpp)
+
 enum class Phase { pour = 0, load = 1, hold = 2, unload = 3, eject = 4, relax = 5 };
 const char* phaseName(Phase p) {
     static const char* names[] = {"pour", "load", "hold", "unload", "eject", "relax"};
@@ -179,8 +181,10 @@ public:
         hold();
         formBonds();
         unload();
+        logBondLoads("after unloading");
         checkCount("press");
         eject();
+        logBondLoads("after ejection");
         checkCount("eject");
         const std::string last = writeFolder("ejected", true);
         summary_.steps = lig.step() - firstStep;
@@ -236,6 +240,25 @@ private:
               << " N\n";
         }
         o << std::flush;
+    }
+
+    // The intact bonds' loads now, as quantiles of stress / strength per part.
+    void logBondLoads(const std::string& when) {
+        if (!bonds_) return;
+        BondNetwork::LoadNow l = bonds_->loadsNow();
+        if (rank_ != 0) return;
+        const auto q = [](std::vector<double>& v, double f) {
+            if (v.empty()) return 0.0;
+            std::sort(v.begin(), v.end());
+            return v[std::size_t(f * (v.size() - 1))];
+        };
+        auto& o = Log::out();
+        o << "Bond loads " << when << " (" << l.pull.size() << " intact; stress / strength, median / 90 % / max): pull "
+          << q(l.pull, 0.5) << " / " << q(l.pull, 0.9) << " / " << q(l.pull, 1) << ", bending " << q(l.bending, 0.5)
+          << " / " << q(l.bending, 0.9) << " / " << q(l.bending, 1) << ", sliding " << q(l.sliding, 0.5) << " / "
+          << q(l.sliding, 0.9) << " / " << q(l.sliding, 1) << ", twist " << q(l.twist, 0.5) << " / "
+          << q(l.twist, 0.9) << " / " << q(l.twist, 1) << '\n'
+          << std::flush;
     }
 
     long long brokenBonds() {
@@ -445,14 +468,26 @@ private:
                 freedAt = zUpper_;
                 summary_.residualDisplacement = smp.displacement;
                 measureInDie();
+                logBondLoads("as the upper punch came free");
             }
         }
     }
 
     void eject() {
-        Log::out() << "Eject: lower punch at " << s_.ejectionVelocity << " m/s to the die top\n" << std::flush;
-        setVelocities(s_.ejectionVelocity, s_.ejectionVelocity);
+        Log::out() << "Eject: lower punch up to " << s_.ejectionVelocity << " m/s at " << s_.ejectionAcceleration
+                   << " m/s^2, to the die top\n"
+                   << std::flush;
+        // Smoothly: speeds up at ejectionAcceleration, slows down at 0.9 g so that the tablet rides on
+        // the punch to the die top instead of flying off it.
+        constexpr double slowing = 0.9 * gravity;
+        double v = 0;
         while (zLower_ < p_.dieDepth) {
+            const double left = p_.dieDepth - zLower_, dt = chunk_ * p_.timeStep;
+            const double braking = std::sqrt(2.0 * slowing * left);
+            v = std::min({s_.ejectionVelocity, v + s_.ejectionAcceleration * dt, braking});
+            // At least a micrometre a sample, so that the last stretch ends.
+            v = std::max(v, std::min(left / dt, 1e-6 / dt));
+            setVelocities(v, v);
             const Sample smp = advance(Phase::eject);
             summary_.ejectionForce = std::max(summary_.ejectionForce, smp.lowerForce);
         }
@@ -474,7 +509,11 @@ private:
         path.resize(length);
         MPI_Bcast(path.data(), length, MPI_CHAR, 0, comm_);
         lig_->execute("write_restart " + (fs::path(path) / "liggghts.restart").string());
-        if (bonds_ && !bonds_->bonds().empty()) bonds_->write(fs::path(path) / "bonds.state");
+        if (bonds_ && !bonds_->bonds().empty()) {
+            bonds_->write(fs::path(path) / "bonds.state");
+            peakLoads_ = bonds_->peakLoads();
+            std::sort(peakLoads_.begin(), peakLoads_.end());
+        }
         const Particles all = lig_->gather();
         if (tablet) measureTablet(all);
         if (rank_ != 0) return {};
@@ -564,7 +603,14 @@ private:
               << YAML::Comment("since they formed at the end of the hold") << YAML::Key << "brokenBy" << YAML::Value
               << YAML::Flow << YAML::BeginMap << YAML::Key << "pull" << YAML::Value << all.brokenBy[1] << YAML::Key
               << "bending" << YAML::Value << all.brokenBy[2] << YAML::Key << "sliding" << YAML::Value
-              << all.brokenBy[3] << YAML::Key << "twist" << YAML::Value << all.brokenBy[4] << YAML::EndMap << YAML::Key << "meanRadius"
+              << all.brokenBy[3] << YAML::Key << "twist" << YAML::Value << all.brokenBy[4] << YAML::EndMap;
+            const auto quantile = [&](double q) {
+                return peakLoads_.empty() ? 0.0 : peakLoads_[std::size_t(q * (peakLoads_.size() - 1))];
+            };
+            e << YAML::Key << "peakLoad" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "median"
+              << YAML::Value << quantile(0.5) << YAML::Key << "p90" << YAML::Value << quantile(0.9) << YAML::Key
+              << "p99" << YAML::Value << quantile(0.99) << YAML::Key << "max" << YAML::Value << quantile(1.0)
+              << YAML::EndMap << YAML::Comment("largest stress / strength each bond carried (1: broke)") << YAML::Key << "meanRadius"
               << YAML::Value << all.meanRadius << YAML::Comment("m, intact bonds") << YAML::Key
               << "meanBreakingForce" << YAML::Value << all.meanBreakingForce
               << YAML::Comment("N, dry tensile strength x area, intact bonds") << YAML::Key << "pairs" << YAML::Value
@@ -736,6 +782,7 @@ private:
     TabletEnvelope inDieEnvelope_, envelope_;
     SolidFraction inDie_, solid_;
     bool heap_ = false;
+    std::vector<double> peakLoads_; // sorted, of every bond (BondNetwork::peakLoads)
     double t_ = 0, zUpper_ = 0, zUpper0_ = 0, zLower_ = 0, vUpper_ = 0, vLower_ = 0, bedTop_ = 0, diameter_ = 0;
     double contactDisplacement_ = -1;
     std::string input_ = "none";

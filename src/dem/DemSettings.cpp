@@ -220,6 +220,7 @@ CompressionSettings readCompressionSettings(const Dict& d) {
     s.holdTime = d.number("holdTime", Range::atLeast(0));
     s.unloadingVelocity = d.sub("unloading").number("velocity", Range::between(1e-4, 10));
     s.ejectionVelocity = d.sub("ejection").number("velocity", Range::between(1e-4, 10));
+    s.ejectionAcceleration = d.sub("ejection").number("acceleration", Range::between(0.1, 1e6));
     const Dict wall = d.sub("dieWall");
     s.lubricated = wall.flag("lubricated");
     // A lubricated wall is frictionless; the friction key is then not needed.
@@ -228,6 +229,10 @@ CompressionSettings readCompressionSettings(const Dict& d) {
     if (d.has("timeStep") && d.text("timeStep") != "auto") s.timeStep = d.number("timeStep", Range::positive());
     s.stepsPerContact = d.number("stepsPerContact", Range::atLeast(minStepsPerContact));
     s.sampleInterval = d.number("sampleInterval", Range::positive());
+    const Dict test = d.sub("diametralTest");
+    s.platenVelocity = test.number("platenVelocity", Range::between(1e-5, 1.0));
+    s.failureDrop = test.number("failureDrop", Range{0.0, 1.0, true, true});
+    s.maxPlatenTravel = test.number("maxPlatenTravel", Range{0.0, 0.5, true, false});
     return s;
 }
 

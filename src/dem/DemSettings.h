@@ -96,11 +96,16 @@ struct CompressionSettings {
     std::string stopType; // force | displacement | solidFraction
     double stopValue = 0; // N, m or -
     double holdTime = 0, unloadingVelocity = 0, ejectionVelocity = 0;
+    double ejectionAcceleration = 0; // m/s²: the lower punch speeds up to ejectionVelocity at this
     bool lubricated = false;
     double wallFriction = 0;
     double timeStep = 0;        // s; 0 = auto
     double stepsPerContact = 0; // auto step: contact time / stepsPerContact
     double sampleInterval = 0;  // s of DEM time between rows of punch.csv
+    // strengthTest: the ejected tablet between two flat platens closing across its diameter.
+    double platenVelocity = 0;  // m/s, each platen
+    double failureDrop = 0;     // failed when the force falls below this fraction of its peak
+    double maxPlatenTravel = 0; // of the tablet diameter, each platen, at most
 };
 
 CompressionSettings readCompressionSettings(const Dict& compression);

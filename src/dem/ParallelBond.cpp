@@ -81,6 +81,10 @@ BondLoad evaluate(ParallelBond& b, const BondBody& i, const BondBody& j, double 
     // P&C eq. 10: the largest stresses on the rim.
     const double pull = -compression / area, bending = norm(b.bendingMoment) * R / inertia;
     const double sliding = norm(b.shearForce) / area, twist = std::abs(b.twistingMoment) * R / polar;
+    load.pullStress = pull;
+    load.bendingStress = bending;
+    load.slidingStress = sliding;
+    load.twistStress = twist;
     load.tensileStress = pull + bending;
     load.shearStress = sliding + twist;
     const bool tension = load.tensileStress >= strengthFactor * b.tensileStrength;

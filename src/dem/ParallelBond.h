@@ -36,6 +36,7 @@ struct BondLoad {
     Vector forceOnI{};   // N (J gets −forceOnI)
     Vector torqueOnI{}, torqueOnJ{}; // N·m
     double tensileStress = 0, shearStress = 0; // Pa, the largest on the bond's rim
+    double pullStress = 0, bendingStress = 0, slidingStress = 0, twistStress = 0; // Pa, their parts
     bool broke = false;  // broke in this evaluation
 };
 

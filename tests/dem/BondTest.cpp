@@ -164,7 +164,8 @@ BondSettings settings(int types, const std::vector<std::array<double, 3>>& pairs
 }
 
 Bonded bonded(const Scratch& scratch, const std::vector<double>& xs, const std::vector<int>& types,
-              const BondSettings& s, double dt, bool integrate, const std::string& restart = {}) {
+              const BondSettings& s, double dt, bool integrate, const std::string& restart = {},
+              double restitution = 0.8) {
     Bonded b;
     const int ntypes = *std::max_element(types.begin(), types.end());
     b.lig = std::make_unique<Liggghts>(MPI_COMM_WORLD, scratch.dir / (restart.empty() ? "log.liggghts" : "log.liggghts.restart"));
@@ -191,7 +192,7 @@ Bonded bonded(const Scratch& scratch, const std::vector<double>& xs, const std::
                            for (int t = 0; t < ntypes; ++t) v += " 0.225";
                            return v;
                        }(),
-                       pairProperty("mRest", "coefficientRestitution", ntypes, 0.8),
+                       pairProperty("mRest", "coefficientRestitution", ntypes, restitution),
                        pairProperty("mMu", "coefficientFriction", ntypes, 0.2),
                        pairProperty("mMuR", "coefficientRollingFriction", ntypes, 0.0)});
     for (const auto& p : law.properties(hertz, ntypes)) c.push_back(p);
@@ -373,3 +374,79 @@ TEST(BondInLiggghts, RestartContinuesBitForBit) {
 }
 
 } // namespace
+
+namespace {
+
+// Kinetic (translation and rotation) plus the bonds' elastic energy (J).
+double energy(Liggghts& lig, const BondNetwork& bonds, double* elasticOut = nullptr) {
+    auto& a = *lig.lammps().atom;
+    double kinetic = 0, elastic = 0;
+    for (int i = 0; i < a.nlocal; ++i) {
+        const double m = a.rmass[i], I = 0.4 * m * a.radius[i] * a.radius[i];
+        for (int d = 0; d < 3; ++d) kinetic += 0.5 * m * a.v[i][d] * a.v[i][d] + 0.5 * I * a.omega[i][d] * a.omega[i][d];
+    }
+    for (const auto& b : bonds.bonds()) {
+        const int i = a.map(b.tagI), j = a.map(b.tagJ);
+        if (i < 0 || j < 0) return std::nan(""); // flew out of the box
+        double d2 = 0;
+        for (int d = 0; d < 3; ++d) d2 += std::pow(a.x[j][d] - a.x[i][d], 2);
+        const double R = b.radius0, A = pi * R * R, I = pi * std::pow(R, 4) / 4;
+        const double stretch = std::sqrt(d2) - b.length0;
+        const double fs2 = b.shearForce[0] * b.shearForce[0] + b.shearForce[1] * b.shearForce[1] +
+                           b.shearForce[2] * b.shearForce[2];
+        const double mb2 = b.bendingMoment[0] * b.bendingMoment[0] + b.bendingMoment[1] * b.bendingMoment[1] +
+                           b.bendingMoment[2] * b.bendingMoment[2];
+        elastic += 0.5 * b.normalStiffness * A * stretch * stretch + 0.5 * fs2 / (b.shearStiffness * A) +
+                   0.5 * mb2 / (b.normalStiffness * I) + 0.5 * b.twistingMoment * b.twistingMoment / (b.shearStiffness * 2 * I);
+    }
+    if (elasticOut) *elasticOut = elastic;
+    return kinetic + elastic;
+}
+
+} // namespace
+
+TEST(BondInLiggghts, AnUndampedClusterKeepsItsEnergy) {
+    // Four spheres in a tetrahedron, all six pairs bonded, shaken and spun: the bonds' springs
+    // exchange energy with the motion but add none (a wrong sign in a moment or in the shear
+    // history makes a mode grow).
+    const Scratch scratch("energy");
+    // An overlap of 10 µm: bond discs of 71 µm, so that bending and twist are stiff enough to
+    // swing several times in the 10 ms run.
+    const double d0 = 2 * radius - 1e-5;
+    const BondSettings s = settings(1, {{0, 0, 1e30}});
+    Bonded b = bonded(scratch, {0, d0, 0.5 * d0, 0.5 * d0}, {1, 1, 1, 1}, s, 1e-7, true, {}, 1.0);
+    auto& a = *b.lig->lammps().atom;
+    const double h = std::sqrt(3.0) / 2 * d0;
+    a.x[a.map(3)][1] = h;
+    a.x[a.map(4)][1] = h / 3;
+    a.x[a.map(4)][2] = std::sqrt(2.0 / 3.0) * d0;
+    b.bonds->form(b.lig->gather());
+    ASSERT_EQ(b.bonds->bonds().size(), 6u);
+    // Spread 12 µm apart: no contact (whose friction would take energy), every bond stretched.
+    for (int t = 1; t <= 4; ++t)
+        for (int d = 0; d < 3; ++d) a.x[a.map(t)][d] *= 1.0 + 1.2e-5 / d0;
+    const double v[4][3] = {{1e-3, -2e-3, 0.5e-3}, {-1e-3, 1e-3, 2e-3}, {0.5e-3, 1e-3, -1e-3}, {-0.5e-3, 0, -1.5e-3}};
+    for (int t = 1; t <= 4; ++t)
+        for (int d = 0; d < 3; ++d) {
+            a.v[a.map(t)][d] = v[t - 1][d];
+            a.omega[a.map(t)][d] = 5.0 * v[(t + d) % 4][(d + 1) % 3] / radius;
+        }
+    b.lig->run(0, true);
+    const double start = energy(*b.lig, *b.bonds);
+    double largestElastic = 0, worst = 0;
+    for (int k = 0; k < 100; ++k) {
+        b.lig->run(1000);
+        double elastic = 0;
+        const double e = energy(*b.lig, *b.bonds, &elastic);
+        largestElastic = std::max(largestElastic, elastic);
+        ASSERT_TRUE(std::isfinite(e)) << "a sphere left the box after " << (k + 1) * 1000 << " steps";
+        worst = std::max(worst, std::abs(e - start) / start);
+        if (k % 10 == 9) std::cout << "  step " << (k + 1) * 1000 << ": E/E0 - 1 = " << e / start - 1 << "\n";
+    }
+    std::cout << "tetrahedron: energy " << start << " J, largest drift " << worst << ", largest elastic share "
+              << largestElastic / start << "\n";
+    EXPECT_GT(largestElastic, 0.1 * start) << "the springs took up little energy: the test would see nothing";
+    // Measured 1.5e-3 (velocity Verlet's own swing about the exact energy, dt = 1e-7 s against a
+    // period of 0.7 ms); a shear history of the wrong sign throws the spheres out of the box.
+    EXPECT_LT(worst, 5e-3);
+}

@@ -1,0 +1,255 @@
+#include "StrengthTest.h"
+
+#include "core/Case.h"
+#include "core/Error.h"
+#include "core/Log.h"
+#include "dem/BondNetwork.h"
+#include "dem/Liggghts.h"
+#include "dem/TabletGeometry.h"
+#include "geometry/Stl.h"
+#include "io/CsvWriter.h"
+#include "io/TimeFolder.h"
+#include "io/VtkWriters.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <numbers>
+#include <sstream>
+
+namespace tabletsim::dem {
+
+namespace fs = std::filesystem;
+using std::numbers::pi;
+
+namespace {
+
+std::string num(double v) {
+    std::ostringstream s;
+    s << std::setprecision(12) << v;
+    return s.str();
+}
+
+// A flat square platen in the plane x = x0, facing the tablet, side `side`, centred on (y0, z0).
+TriangleMesh platen(double x0, double y0, double z0, double side, const std::string& name) {
+    const double h = 0.5 * side;
+    const Vec3 a{x0, y0 - h, z0 - h}, b{x0, y0 + h, z0 - h}, c{x0, y0 + h, z0 + h}, d{x0, y0 - h, z0 + h};
+    TriangleMesh m;
+    m.name = name;
+    m.triangles = {makeTriangle(a, b, c), makeTriangle(a, c, d)};
+    return m;
+}
+
+} // namespace
+
+StrengthResult runDiametralTest(const Case& c, MPI_Comm comm, const DemSettings& dem, const CompressionSettings& s,
+                                const CompactionPlan& plan, const fs::path& tablet, double wetness) {
+    int rank = 0;
+    MPI_Comm_rank(comm, &rank);
+    auto& o = Log::out();
+    const io::TimeInfo info = io::readTimeInfo(tablet);
+    const std::string stage = info.extra["stage"] ? info.extra["stage"].as<std::string>() : "";
+    if (stage != "ejected")
+        throw InputError(tablet.string() + " holds the " + (stage.empty() ? "unknown" : stage) +
+                         " stage, not an ejected tablet: run compactTablet to the end first");
+    if (dem.bonds.on() && !fs::exists(tablet / "bonds.state"))
+        throw InputError(tablet.string() + " has no bonds.state, but system/dem.yaml has bonds of type " +
+                         dem.bonds.type + ": compact it again with these bonds, or set bonds: {type: none}");
+    const double lowerPunch = info.extra["lowerPunch"].as<double>();
+    const fs::path out = c.postProcessing("strengthTest") / tablet.filename();
+    if (rank == 0) fs::create_directories(out);
+    MPI_Barrier(comm);
+
+    StrengthResult r;
+    r.wetness = wetness;
+    Liggghts lig(comm, out / "log.liggghts");
+    std::vector<std::string> cmds{"atom_style granular",
+                                  "atom_modify map array",
+                                  "boundary f f f",
+                                  "newton off",
+                                  "communicate single vel yes",
+                                  "units si",
+                                  "read_restart " + (tablet / "liggghts.restart").string(),
+                                  "neighbor " + num(plan.minRadius) + " bin",
+                                  "neigh_modify delay 0"};
+    const ContactCommands contact = contactCommands(plan, dem, s);
+    cmds.insert(cmds.end(), contact.properties.begin(), contact.properties.end());
+    cmds.push_back("timestep " + num(plan.timeStep));
+    lig.commands(cmds);
+
+    // The tablet as it stands: what is on the lower punch (a particle that rolled off lies below).
+    const Particles all = lig.gatherAll();
+    std::vector<char> onTablet(all.size());
+    double centre[2] = {0, 0};
+    long long n = 0;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+        onTablet[i] = all.x[3 * i + 2] >= lowerPunch;
+        if (!onTablet[i]) continue;
+        centre[0] += all.x[3 * i];
+        centre[1] += all.x[3 * i + 1];
+        ++n;
+    }
+    if (n == 0) throw Error(tablet.string() + ": no particle stands on the lower punch");
+    centre[0] /= n;
+    centre[1] /= n;
+    std::vector<double> centred = all.x;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+        centred[3 * i] -= centre[0];
+        centred[3 * i + 1] -= centre[1];
+    }
+    const TabletEnvelope env = envelopeFromSurfaces(centred, all.radius, onTablet);
+    r.diameter = 2.0 * env.radius;
+    r.thickness = env.height;
+    // The platens start a tenth of the smallest radius off the outermost surface on their side.
+    double reachA = 0, reachB = 0;
+    for (std::size_t i = 0; i < all.size(); ++i)
+        if (onTablet[i]) {
+            reachA = std::max(reachA, centred[3 * i] + all.radius[i]);
+            reachB = std::max(reachB, -centred[3 * i] + all.radius[i]);
+        }
+    const double gap = 0.1 * plan.minRadius, side = 3.0 * std::max(env.radius, env.height);
+    const double zMid = 0.5 * (env.bottom + env.top);
+    const double xA = centre[0] + reachA + gap, xB = centre[0] - reachB - gap;
+    if (rank == 0) {
+        writeStl(out / "platenA.stl", platen(xA, centre[1], zMid, side, "platenA"), StlFormat::ascii);
+        writeStl(out / "platenB.stl", platen(xB, centre[1], zMid, side, "platenB"), StlFormat::ascii);
+    }
+    MPI_Barrier(comm);
+    const auto mesh = [&](const std::string& id) {
+        return "fix " + id + " all mesh/surface/stress file " + (out / (id + ".stl")).string() + " type " +
+               std::to_string(plan.punchType);
+    };
+    // No gravity and no punch: only the platens touch the tablet.
+    lig.commands({mesh("platenA"), mesh("platenB"), "variable zero equal 0", "variable vA equal 0",
+                  "variable vB equal 0", "fix movePlatenA all move/mesh mesh platenA linear/variable v_vA v_zero v_zero",
+                  "fix movePlatenB all move/mesh mesh platenB linear/variable v_vB v_zero v_zero",
+                  "fix walls all wall/gran " + contact.model + " mesh n_meshes 2 meshes platenA platenB" +
+                      contact.settings});
+    std::unique_ptr<BondNetwork> bonds;
+    if (dem.bonds.on()) {
+        lig.commands(BondNetwork::commands());
+        bonds = std::make_unique<BondNetwork>(dem.bonds, comm);
+    }
+    const long long sampleSteps = std::max<long long>(1, std::llround(s.sampleInterval / plan.timeStep / 10.0));
+    lig.commands({"fix integrate all nve/sphere", "thermo_style custom step atoms ke", "thermo_modify lost ignore norm no",
+                  "thermo " + std::to_string(sampleSteps)});
+    if (bonds) {
+        bonds->attach(lig);
+        bonds->read(tablet / "bonds.state");
+    }
+    lig.run(0, true);
+    if (bonds && wetness > 0) bonds->setWetness(wetness);
+    const auto broken = [&] {
+        if (!bonds) return 0LL;
+        bonds->gatherState();
+        return bonds->counts().broken;
+    };
+    r.bonds = bonds ? static_cast<long long>(bonds->bonds().size()) : 0;
+    r.brokenBefore = broken();
+    std::vector<char> brokenBefore;
+    if (bonds)
+        for (const auto& b : bonds->bonds()) brokenBefore.push_back(!b.intact());
+
+    o << "\nDiametral test of the tablet in " << tablet.filename().string() << ": diameter " << r.diameter * 1e3
+      << " mm, thickness " << r.thickness * 1e3 << " mm (envelope), " << n << " particles, " << r.bonds << " bonds ("
+      << r.brokenBefore << " broken before), wetness " << wetness << "\n  platens at " << s.platenVelocity
+      << " m/s each, sampled every " << sampleSteps << " steps\n"
+      << std::flush;
+    lig.execute("variable vA equal " + num(-s.platenVelocity));
+    lig.execute("variable vB equal " + num(s.platenVelocity));
+    std::unique_ptr<io::CsvWriter> csv;
+    if (rank == 0)
+        csv = std::make_unique<io::CsvWriter>(out / "diametral.csv",
+                                              std::vector<std::string>{"time [s]", "platen travel [m]",
+                                                                       "platen A force [N]", "platen B force [N]",
+                                                                       "broken bonds [-]"},
+                                              io::CsvWriter::Mode::overwrite);
+    double travel = 0, contactAt = -1;
+    lig.screenOn(false);
+    while (travel < s.maxPlatenTravel * r.diameter) {
+        lig.run(sampleSteps);
+        travel += s.platenVelocity * sampleSteps * plan.timeStep;
+        // Each platen pushes the tablet: A (at +x) takes +x force from it, B −x.
+        const double fA = lig.fixVector("platenA", 0), fB = -lig.fixVector("platenB", 0);
+        const long long nBroken = broken();
+        if (csv) csv->row({travel / s.platenVelocity, travel, fA, fB, static_cast<double>(nBroken)});
+        const double f = std::max(fA, fB);
+        if (contactAt < 0 && f > 0) contactAt = travel;
+        if (f > r.peakForce) {
+            r.peakForce = f;
+            r.travelAtPeak = travel - std::max(contactAt, 0.0);
+        }
+        if (r.peakForce > 0 && f < s.failureDrop * r.peakForce && nBroken > r.brokenBefore) {
+            r.broken = true;
+            break;
+        }
+    }
+    lig.screenOn(true);
+    r.tensileStrength = 2.0 * r.peakForce / (pi * r.diameter * r.thickness);
+
+    // Where the test broke bonds: a central crack runs in the loaded plane (y = 0 here).
+    const Particles end = lig.gatherAll();
+    std::vector<std::int32_t> left(end.size(), 0);
+    if (bonds) {
+        long long central = 0;
+        std::map<std::int32_t, std::size_t> byTag;
+        for (std::size_t i = 0; i < end.size(); ++i) byTag[end.tag[i]] = i;
+        for (std::size_t k = 0; k < bonds->bonds().size(); ++k) {
+            const ParallelBond& b = bonds->bonds()[k];
+            const std::size_t i = byTag.at(b.tagI), j = byTag.at(b.tagJ);
+            if (b.intact()) {
+                ++left[i];
+                ++left[j];
+                continue;
+            }
+            if (brokenBefore[k]) continue;
+            ++r.brokenInTest;
+            const double y = 0.5 * (end.x[3 * i + 1] + end.x[3 * j + 1]) - centre[1];
+            central += std::abs(y) < r.diameter / 6.0;
+        }
+        r.centralShare = r.brokenInTest ? double(central) / r.brokenInTest : 0.0;
+    }
+    // A third of the width holds a third of the breaks when they are spread evenly.
+    constexpr double crackShare = 0.6;
+    r.failure = !r.broken ? "not broken" : r.centralShare >= crackShare ? "central crack" : "crumbling";
+    if (rank == 0) {
+        std::vector<double> radius = end.radius;
+        const std::vector<io::PointArray> arrays{{"radius [m]", 1, std::span<const double>(radius)},
+                                                 {"id [-]", 1, std::span<const std::int32_t>(end.tag)},
+                                                 {"type [-]", 1, std::span<const std::int32_t>(end.type)},
+                                                 {"intact bonds [-]", 1, std::span<const std::int32_t>(left)}};
+        io::writeParticles(out / "particles.vtp", end.x, arrays);
+        YAML::Emitter e;
+        e << YAML::BeginMap << YAML::Key << "format" << YAML::Value << 1;
+        e << YAML::Key << "tablet" << YAML::Value << ("compaction/" + tablet.filename().string());
+        e << YAML::Key << "diameter" << YAML::Value << r.diameter << YAML::Comment("m, envelope");
+        e << YAML::Key << "thickness" << YAML::Value << r.thickness << YAML::Comment("m, envelope");
+        e << YAML::Key << "wetness" << YAML::Value << wetness;
+        e << YAML::Key << "platenVelocity" << YAML::Value << s.platenVelocity << YAML::Comment("m/s, each");
+        e << YAML::Key << "peakForce" << YAML::Value << r.peakForce << YAML::Comment("N");
+        e << YAML::Key << "platenTravelAtPeak" << YAML::Value << r.travelAtPeak
+          << YAML::Comment("m, each platen from first contact");
+        e << YAML::Key << "tensileStrength" << YAML::Value << r.tensileStrength
+          << YAML::Comment("Pa, 2F/(pi D h) (Fell & Newton 1970)");
+        e << YAML::Key << "broken" << YAML::Value << r.broken;
+        e << YAML::Key << "failure" << YAML::Value << r.failure
+          << YAML::Comment("central crack: >= 60 % of the bonds it broke lie within D/6 of the loaded plane");
+        e << YAML::Key << "bonds" << YAML::Value << r.bonds;
+        e << YAML::Key << "brokenBeforeTest" << YAML::Value << r.brokenBefore;
+        e << YAML::Key << "brokenInTest" << YAML::Value << r.brokenInTest;
+        e << YAML::Key << "centralShareOfBroken" << YAML::Value << r.centralShare;
+        e << YAML::EndMap;
+        std::ofstream(out / "strength.yaml") << e.c_str() << '\n';
+    }
+    o << "  peak force " << r.peakForce << " N at " << r.travelAtPeak * 1e6 << " um of each platen: tensile strength "
+      << r.tensileStrength << " Pa\n  " << (r.broken ? "failed: " : "") << r.failure << " (" << r.brokenInTest
+      << " bonds broken in the test, " << 100 * r.centralShare << " % of them within D/6 of the loaded plane)\n"
+      << "  results in " << out.string() << '\n';
+    return r;
+}
+
+} // namespace tabletsim::dem
