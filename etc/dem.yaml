@@ -41,13 +41,17 @@ bonds:
   # particles' scale (Y* = 4.7 MPa here, about 1/1000 of a real tablet's): see docs/compaction.md.
   type: parallel              # parallel | none (the compact holds by friction only)
   radiusMultiplier: 1.0       # bond radius / radius of the contact circle (the overlap at formation)
-  dampingRatio: 0.1           # of the bond's normal and shear springs (1 = critical)
+  dampingRatio: 0.5           # of the bond's normal, shear, bending and twisting springs (1 = critical)
+  momentContribution: 0.0     # share of bending and twist in the stresses that break a bond (Potyondy
+                              # 2015's factor; 1 breaks most bonds by bending as the compact unloads)
+  restTime: 5.0e-3            # s the ejected tablet rests, its bonds creeping to the state they are in:
+                              # the residual stress a tablet sheds before it is tested (docs/compaction.md)
   pairs:                      # type pairs that bond; a pair not listed does not
     - types: [api, api]
-      youngsModulus: 6.13e6   # Pa, the bond material: normal stiffness per area E/(r_i + r_j)
+      youngsModulus: contact  # the contact's unloading stiffness where it formed, or Pa: E/(r_i + r_j) per area
       shearStiffnessRatio: 0.4  # shear/normal stiffness per area (G/E = 1/(2(1 + nu)))
-      tensileStrength: 2.0e4  # Pa, dry
-      shearStrength: 2.0e4    # Pa, dry
+      tensileStrength: 3.0e5  # Pa, dry
+      shearStrength: 3.0e5    # Pa, dry
   wetting:                    # bond strength falls linearly with the mean wetness w of its two particles
     wetStrengthFraction: 0.14 # wet / dry strength (van der Waals across water, DESIGN.md §4)
     fullyWetAt: 1.0           # w at which the strength reaches that fraction

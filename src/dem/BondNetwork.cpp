@@ -1,10 +1,13 @@
 #include "BondNetwork.h"
 
 #include <atom.h>
+#include <fix_contact_property_atom.h>
 #include <fix_external.h>
 #include <fix_property_atom.h>
 #include <lammps.h>
+#include <force.h>
 #include <modify.h>
+#include <pair_gran.h>
 #include <neighbor.h>
 #include <update.h>
 
@@ -14,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
 
 namespace tabletsim::dem {
@@ -58,6 +62,17 @@ void fixExternalCallback(void* self, LAMMPS_NS::bigint step, int nlocal, int*, d
     static_cast<BondNetwork*>(self)->apply(static_cast<long long>(step), nlocal, force);
 }
 
+LAMMPS_NS::PairGran* granularPair(LAMMPS_NS::LAMMPS& lmp) {
+    auto* pair = lmp.force->pair_match("gran", 0);
+    if (!pair) throw Error("bonds need LIGGGHTS' pair_style gran, which this run does not have");
+    return static_cast<LAMMPS_NS::PairGran*>(pair);
+}
+
+// Each contact's force and torque on its particle, by partner tag (this step's pair compute).
+LAMMPS_NS::FixContactPropertyAtom* contactForces(LAMMPS_NS::LAMMPS& lmp) {
+    return granularPair(lmp)->fix_contact_forces();
+}
+
 LAMMPS_NS::FixPropertyAtom* wetnessFix(LAMMPS_NS::LAMMPS& lmp) {
     const int i = lmp.modify->find_fix(BondNetwork::wetnessFixId);
     return i < 0 ? nullptr : static_cast<LAMMPS_NS::FixPropertyAtom*>(lmp.modify->fix[i]);
@@ -80,12 +95,15 @@ void BondNetwork::attach(Liggghts& lig) {
     const int i = lmp.modify->find_fix(fixId);
     if (i < 0) throw Error("LIGGGHTS has no fix '" + std::string(fixId) + "': run BondNetwork::commands() first");
     static_cast<LAMMPS_NS::FixExternal*>(lmp.modify->fix[i])->set_callback(fixExternalCallback, this);
+    // Before the first run: LIGGGHTS makes the store of contact forces at its set-up.
+    granularPair(lmp)->do_store_contact_forces();
     lig_ = &lig;
     lastStep_ = lig.step(); // the set-up of the next run re-evaluates this step, it does not advance
 }
 
-void BondNetwork::form(const Particles& all) {
+void BondNetwork::form(const Particles& all, const ContactStiffness& contactStiffness) {
     if (!bonds_.empty()) throw Error("the bonds of this compact were formed already");
+    std::vector<std::array<double, 3>> axes; // unit axis from I to J of each bond
     for (const auto& [i, j] : touchingPairs(all)) {
         const BondPairSettings* s = settings_.pair(all.type[i] - 1, all.type[j] - 1);
         if (!s) continue;
@@ -98,22 +116,73 @@ void BondNetwork::form(const Particles& all) {
         if (circle2 <= 0) continue;
         ParallelBond b;
         const bool ordered = all.tag[i] < all.tag[j];
-        b.tagI = ordered ? all.tag[i] : all.tag[j];
-        b.tagJ = ordered ? all.tag[j] : all.tag[i];
+        const std::size_t I = ordered ? i : j, J = ordered ? j : i;
+        b.tagI = all.tag[I];
+        b.tagJ = all.tag[J];
         b.pair = static_cast<std::int32_t>(s - settings_.pairs.data());
         b.radius0 = settings_.radiusMultiplier * std::sqrt(circle2);
-        b.radiusI0 = ordered ? ri : rj;
-        b.radiusJ0 = ordered ? rj : ri;
+        b.radiusI0 = all.radius[I];
+        b.radiusJ0 = all.radius[J];
         b.length0 = d;
-        b.normalStiffness = s->youngsModulus / (ri + rj);
+        const double area = std::numbers::pi * b.radius0 * b.radius0;
+        b.normalStiffness = s->youngsModulus > 0
+                                ? s->youngsModulus / (ri + rj)
+                                : contactStiffness(all.type[I] - 1, all.type[J] - 1, b.radiusI0, b.radiusJ0,
+                                                   ri + rj - d) / area;
+        if (!(b.normalStiffness > 0))
+            throw Error("bond between particles " + std::to_string(b.tagI) + " and " + std::to_string(b.tagJ) +
+                        ": the contact model gives no unloading stiffness to take over; give bonds.pairs "
+                        "youngsModulus in system/dem.yaml");
         b.shearStiffness = s->shearStiffnessRatio * b.normalStiffness;
         b.tensileStrength = s->tensileStrength;
         b.shearStrength = s->shearStrength;
         bonds_.push_back(b);
+        axes.push_back({(all.x[3 * J] - all.x[3 * I]) / d, (all.x[3 * J + 1] - all.x[3 * I + 1]) / d,
+                        (all.x[3 * J + 2] - all.x[3 * I + 2]) / d});
     }
     authority_.assign(bonds_.size(), 0);
     peak_.assign(bonds_.size(), 0.0);
     now_.assign(bonds_.size(), {});
+    // The force each contact carried on its particle I: its normal part becomes the bond's
+    // compression (a shorter rest length), its tangential part the bond's shear force. Read on
+    // the rank that owns I, shared with every rank.
+    if (!lig_) return;
+    auto& lmp = lig_->lammps();
+    LAMMPS_NS::FixContactPropertyAtom* stored = contactForces(lmp);
+    if (!stored) return; // no step run yet: no contact carries anything
+    std::vector<double> carried(3 * bonds_.size(), 0.0), sum(carried.size());
+    for (std::size_t k = 0; k < bonds_.size(); ++k) {
+        const int i = lmp.atom->map(bonds_[k].tagI);
+        if (i < 0 || i >= lmp.atom->nlocal) continue;
+        const int c = stored->has_partner(i, bonds_[k].tagJ);
+        if (c < 0) continue;
+        const double* f = stored->contacthistory(i, c);
+        for (int d = 0; d < 3; ++d) carried[3 * k + d] = f[d];
+    }
+    MPI_Allreduce(carried.data(), sum.data(), static_cast<int>(sum.size()), MPI_DOUBLE, MPI_SUM, comm_);
+    for (std::size_t k = 0; k < bonds_.size(); ++k) {
+        ParallelBond& b = bonds_[k];
+        const double* f = &sum[3 * k];
+        const double along = f[0] * axes[k][0] + f[1] * axes[k][1] + f[2] * axes[k][2]; // < 0: pushed apart
+        const double area = std::numbers::pi * b.radius0 * b.radius0;
+        b.length0 -= along / (b.normalStiffness * area); // compression −along at the formation length
+        for (int d = 0; d < 3; ++d) b.shearForce[d] = f[d] - along * axes[k][d];
+    }
+}
+
+void BondNetwork::relax(const Particles& all) {
+    gatherState();
+    std::map<std::int32_t, std::size_t> byTag;
+    for (std::size_t i = 0; i < all.size(); ++i) byTag[all.tag[i]] = i;
+    for (auto& b : bonds_) {
+        if (!b.intact()) continue;
+        const std::size_t i = byTag.at(b.tagI), j = byTag.at(b.tagJ);
+        double d2 = 0;
+        for (int k = 0; k < 3; ++k) d2 += std::pow(all.x[3 * j + k] - all.x[3 * i + k], 2);
+        b.length0 = std::sqrt(d2);
+        b.shearForce = b.bendingMoment = Vector{};
+        b.twistingMoment = 0;
+    }
 }
 
 BondNetwork::LoadNow BondNetwork::loadsNow() const {
@@ -162,6 +231,18 @@ void BondNetwork::apply(long long step, int nlocal, double** force) {
                         a.rmass[k]};
     };
     const double weakening = 1.0 - settings_.wetStrengthFraction;
+    LAMMPS_NS::FixContactPropertyAtom* stored = contactForces(lmp);
+    // The contact of an intact bond is the bond: its force and torque come off again.
+    const auto cancelContact = [&](int i, int partner, double** f) {
+        if (!stored) return;
+        const int c = stored->has_partner(i, partner);
+        if (c < 0) return;
+        const double* h = stored->contacthistory(i, c);
+        for (int d = 0; d < 3; ++d) {
+            f[i][d] -= h[d];
+            a.torque[i][d] -= h[3 + d];
+        }
+    };
     for (std::size_t n = 0; n < bonds_.size(); ++n) {
         ParallelBond& b = bonds_[n];
         const int i = a.map(b.tagI), j = a.map(b.tagJ);
@@ -182,13 +263,16 @@ void BondNetwork::apply(long long step, int nlocal, double** force) {
             const double w = 0.5 * (wet->vector_atom[i] + wet->vector_atom[j]);
             factor = 1.0 - weakening * std::min(1.0, std::max(0.0, w) / settings_.fullyWetAt);
         }
-        const BondLoad load = evaluate(b, body(i), body(j), dt, factor, settings_.dampingRatio, time);
+        const BondLoad load =
+            evaluate(b, body(i), body(j), dt, factor, settings_.dampingRatio, time, settings_.momentContribution);
         peak_[n] = std::max({peak_[n], load.tensileStress / (factor * b.tensileStrength),
                              load.shearStress / (factor * b.shearStrength)});
         if (localI)
             now_[n] = {load.pullStress / (factor * b.tensileStrength), load.bendingStress / (factor * b.tensileStrength),
                        load.slidingStress / (factor * b.shearStrength), load.twistStress / (factor * b.shearStrength)};
-        if (load.broke) continue;
+        if (load.broke) continue; // from this step on the contact acts again
+        if (localI) cancelContact(i, b.tagJ, force);
+        if (localJ) cancelContact(j, b.tagI, force);
         if (localI)
             for (int k = 0; k < 3; ++k) {
                 force[i][k] += load.forceOnI[k];

@@ -5,6 +5,12 @@
 // positions made it. Forces go through fix external's array, torques straight onto
 // atom->torque. Per-particle wetness lives in LIGGGHTS (`fix property/atom`, in its restart).
 //
+// A bonded pair feels the bond only: the bond is the welded contact. LIGGGHTS keeps computing
+// the contact (its history goes on, for when the bond breaks) and stores each contact's force
+// and torque per partner (PairGran::do_store_contact_forces); apply() takes them off again for
+// bonded pairs. So the contact's own unloading rule (EEPA resets its plastic overlap whenever a
+// contact opens, which a bond holding it there turns into a ratchet) no longer acts on them.
+//
 // Across ranks: every rank keeps every bond (a tablet has a few thousand). A bond is evaluated
 // on each rank that owns one of its particles, with the same ghost positions and velocities,
 // so both get the same numbers; the owner of the lower tag is its authority, and when LIGGGHTS
@@ -17,6 +23,7 @@
 
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -40,9 +47,16 @@ public:
     // Hooks apply() into the declared fix external; call after commands() ran.
     void attach(Liggghts& lig);
 
-    // A bond at every touching pair of particles whose types bond (`all`: every particle, the
-    // same on every rank, e.g. gathered and broadcast), sized from its overlap now.
-    void form(const Particles& all);
+    // The normal stiffness (N/m) a bond takes from its contact: the contact's unloading
+    // stiffness for particle types (0-based) and radii at this overlap.
+    using ContactStiffness = std::function<double(int typeI, int typeJ, double radiusI, double radiusJ, double overlap)>;
+    // Collective: a bond at every touching pair of particles whose types bond (`all`: every
+    // particle, the same on every rank, e.g. gathered and broadcast), sized from its overlap now
+    // and carrying the force its contact carried (so nothing jumps when it takes over).
+    void form(const Particles& all, const ContactStiffness& contactStiffness);
+    // Every intact bond takes the state it is in as its rest state (the residual stress a tablet
+    // sheds as it rests after ejection, by creep of its welded contacts). `all` as for form().
+    void relax(const Particles& all);
     // Collective: the bonds as a binary, checksummed state file (rank 0 writes).
     void write(const std::filesystem::path& file);
     void read(const std::filesystem::path& file);

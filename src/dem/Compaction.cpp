@@ -179,8 +179,11 @@ CompactionPlan planCompaction(const Case& c, const DemSettings& dem, const Compr
     }
     // A bond is a spring too: its stiffest is the largest disc a pair can hold (radiusMultiplier
     // × the smaller radius) between the lightest spheres of the two types.
+    // (A bond that takes its contact's unloading stiffness is as stiff as that contact, which the
+    // contact time above counts already.)
     for (const auto& pair : dem.bonds.pairs) {
         if (!dem.bonds.on()) break;
+        if (pair.youngsModulus <= 0) continue;
         const InsertClass *a = nullptr, *b = nullptr;
         for (const auto& k : p.classes) {
             if (k.type - 1 == pair.typeA && (!a || k.radius < a->radius)) a = &k;

@@ -177,6 +177,7 @@ public:
           << s_.stopValue << "\n"
           << std::flush;
         press();
+        measureAtStop();
         writeFolder("pressed");
         hold();
         formBonds();
@@ -185,6 +186,7 @@ public:
         checkCount("press");
         eject();
         logBondLoads("after ejection");
+        rest();
         checkCount("eject");
         const std::string last = writeFolder("ejected", true);
         summary_.steps = lig.step() - firstStep;
@@ -227,7 +229,14 @@ private:
     // its overlap there (the plastic contact the pressure made).
     void formBonds() {
         if (!bonds_) return;
-        bonds_->form(lig_->gatherAll());
+        const ContactLaw& law = contactLaw(dem_.contact.type);
+        bonds_->form(lig_->gatherAll(), [&](int typeI, int typeJ, double ri, double rj, double overlap) {
+            const Material& m = dem_.materials.at(dem_.types[typeI].material);
+            (void)typeJ;
+            const ContactPair pair{ri * rj / (ri + rj), 0.0, m.youngsModulus, m.poissonRatio, m.density,
+                                   std::min(ri, rj), 0.0};
+            return law.unloadingStiffness(dem_.contact, pair, overlap);
+        });
         auto& o = Log::out();
         const BondCounts all = bonds_->counts();
         o << "Bonds (" << dem_.bonds.type << "): " << all.intact << " formed at the contacts of the compact, mean radius "
@@ -265,6 +274,13 @@ private:
         if (!bonds_) return 0;
         bonds_->gatherState();
         return bonds_->counts().broken;
+    }
+
+    // The compact at the stop, read off its particle surfaces as the ejected tablet will be: the
+    // punch gap is smaller by the particles' overlap with the punch faces.
+    void measureAtStop() {
+        const Particles all = lig_->gather();
+        if (rank_ == 0) atStopEnvelope_ = envelopeFromSurfaces(all.x, all.radius, {});
     }
 
     // The compact in the die once the upper punch came free: the envelope and solid fraction
@@ -496,6 +512,21 @@ private:
         for (int i = 0; i < 5; ++i) advance(Phase::relax);
     }
 
+    // The ejected tablet at rest for bonds.restTime: each sample every intact bond takes the state
+    // it is in as its rest state, so the contacts that still push (unbonded neighbours, broken
+    // bonds) unload instead of loading the bonds for good.
+    void rest() {
+        if (!bonds_ || dem_.bonds.restTime <= 0) return;
+        Log::out() << "Rest: " << dem_.bonds.restTime << " s, the bonds creeping to their present state\n" << std::flush;
+        const double end = t_ + dem_.bonds.restTime;
+        do {
+            bonds_->relax(lig_->gatherAll());
+            advance(Phase::relax);
+        } while (t_ < end - 0.5 * chunk_ * p_.timeStep);
+        bonds_->relax(lig_->gatherAll());
+        logBondLoads("after the rest");
+    }
+
     // Collective: a complete compaction/<t>/ folder; returns its name.
     std::string writeFolder(const std::string& stage, bool tablet = false) {
         std::unique_ptr<io::TimeFolderWriter> writer;
@@ -576,7 +607,7 @@ private:
         summary_.height = envelope_.height;
         diameter_ = 2.0 * envelope_.radius;
         summary_.solidFraction = solid_.honest;
-        summary_.elasticRecovery = (summary_.height - summary_.minHeight) / summary_.minHeight;
+        summary_.elasticRecovery = (summary_.height - atStopEnvelope_.height) / atStopEnvelope_.height;
         // A compact that lost its shape out of the die is a powder heap, whatever held it inside.
         const double widening = diameter_ / (2.0 * p_.dieRadius) - 1.0;
         const double loosening = inDie_.honest > 0 ? 1.0 - solid_.honest / inDie_.honest : 0.0;
@@ -600,7 +631,9 @@ private:
             const BondCounts all = bonds_->counts();
             e << YAML::Key << "file" << YAML::Value << "bonds.state" << YAML::Key << "intact" << YAML::Value
               << all.intact << YAML::Key << "broken" << YAML::Value << all.broken
-              << YAML::Comment("since they formed at the end of the hold") << YAML::Key << "brokenBy" << YAML::Value
+              << YAML::Comment("since they formed at the end of the hold") << YAML::Key << "restTime"
+              << YAML::Value << dem_.bonds.restTime << YAML::Comment("s after ejection") << YAML::Key << "brokenBy"
+              << YAML::Value
               << YAML::Flow << YAML::BeginMap << YAML::Key << "pull" << YAML::Value << all.brokenBy[1] << YAML::Key
               << "bending" << YAML::Value << all.brokenBy[2] << YAML::Key << "sliding" << YAML::Value
               << all.brokenBy[3] << YAML::Key << "twist" << YAML::Value << all.brokenBy[4] << YAML::EndMap;
@@ -673,6 +706,7 @@ private:
         e << YAML::Key << "solidFractionInDie" << YAML::Value << inDie_.honest
           << YAML::Comment("the same in the die once the upper punch came free");
         e << YAML::Key << "diameterInDie" << YAML::Value << 2.0 * inDieEnvelope_.radius << YAML::Comment("m");
+        e << YAML::Key << "dieDiameter" << YAML::Value << 2.0 * p_.dieRadius << YAML::Comment("m");
         e << YAML::Key << "heightInDie" << YAML::Value << inDieEnvelope_.height << YAML::Comment("m");
         writeBonds(e);
         e << YAML::Key << "pouredSolidFraction" << YAML::Value << solidFraction(bedTop_)
@@ -692,7 +726,13 @@ private:
         e << YAML::Key << "residualDisplacementFraction" << YAML::Value << residualFraction()
           << YAML::Comment("residual / maximum displacement (plastic part of the punch travel)");
         e << YAML::Key << "elasticRecovery" << YAML::Value << summary_.elasticRecovery
-          << YAML::Comment("(height after ejection - height at maximum force) / height at maximum force");
+          << YAML::Comment("axial: (envelope height ejected - at the stop) / at the stop");
+        e << YAML::Key << "heightAtStop" << YAML::Value << atStopEnvelope_.height
+          << YAML::Comment("m, envelope of the particle surfaces at the punch's lowest point");
+        e << YAML::Key << "elasticRecoveryFromPunchGap" << YAML::Value
+          << (summary_.height - summary_.minHeight) / summary_.minHeight
+          << YAML::Comment("(envelope height ejected - punch gap at the stop) / punch gap: counts the particles' "
+                           "overlap with the punch faces as recovery");
         e << YAML::Key << "ejectionForce" << YAML::Value << summary_.ejectionForce
           << YAML::Comment("N, maximum on the lower punch");
         e << YAML::Key << "lowerPunch" << YAML::Value << zLower_ << YAML::Comment("m, the tablet stands on it");
@@ -779,7 +819,7 @@ private:
     // A compact out of the die that widens or loosens more than this is a powder heap.
     static constexpr double maxTabletWidening = 0.10, maxTabletLoosening = 0.15;
     std::unique_ptr<BondNetwork> bonds_;
-    TabletEnvelope inDieEnvelope_, envelope_;
+    TabletEnvelope atStopEnvelope_, inDieEnvelope_, envelope_;
     SolidFraction inDie_, solid_;
     bool heap_ = false;
     std::vector<double> peakLoads_; // sorted, of every bond (BondNetwork::peakLoads)

@@ -42,6 +42,9 @@ public:
     // restitution and friction, for `types` atom types.
     virtual std::vector<std::string> properties(const ContactModel& model, int types) const = 0;
     virtual ContactTime contactTime(const ContactModel& model, const ContactPair& pair) const = 0;
+    // dF/dδ (N/m) of the branch a contact at `overlap` unloads along, for a bond that takes the
+    // contact's place; 0 where the model cannot say (the bond then needs its own modulus).
+    virtual double unloadingStiffness(const ContactModel&, const ContactPair&, double /*overlap*/) const { return 0; }
 };
 
 // The law registered under `name`; an unknown name is an error listing the known ones.

@@ -1,5 +1,7 @@
 #include "DemSettings.h"
 
+#include "dem/ContactLaw.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -81,11 +83,15 @@ BondSettings readBonds(const Dict& d, const std::vector<ParticleType>& types) {
     BondSettings b;
     b.type = d.word("type", bondModels());
     if (!b.on()) {
-        for (const char* k : {"radiusMultiplier", "dampingRatio", "pairs", "wetting"}) d.accept(k);
+        for (const char* k : {"radiusMultiplier", "dampingRatio", "momentContribution", "restTime", "pairs",
+                              "wetting"})
+            d.accept(k);
         return b;
     }
     b.radiusMultiplier = d.number("radiusMultiplier", Range{0.0, 2.0, true, false});
     b.dampingRatio = d.number("dampingRatio", Range::between(0.0, 1.0));
+    b.momentContribution = d.number("momentContribution", Range::between(0.0, 1.0));
+    b.restTime = d.number("restTime", Range::between(0.0, 1.0));
     std::vector<std::string> names;
     for (const auto& t : types) names.push_back(t.name);
     for (const Dict& p : d.list("pairs")) {
@@ -96,7 +102,10 @@ BondSettings readBonds(const Dict& d, const std::vector<ParticleType>& types) {
         s.typeB = static_cast<int>(std::find(names.begin(), names.end(), pair[1]) - names.begin());
         if (b.pair(s.typeA, s.typeB))
             p.fail("types", "the pair " + pair[0] + "-" + pair[1] + " is given twice");
-        s.youngsModulus = p.number("youngsModulus", Range::positive());
+        if (p.has("youngsModulus") && p.text("youngsModulus") != "contact")
+            s.youngsModulus = p.number("youngsModulus", Range::positive());
+        else
+            p.accept("youngsModulus");
         s.shearStiffnessRatio = p.number("shearStiffnessRatio", Range{0.0, 10.0, true, false});
         s.tensileStrength = p.number("tensileStrength", Range::positive());
         s.shearStrength = p.number("shearStrength", Range::positive());
@@ -181,6 +190,11 @@ DemSettings readDemSettings(const Dict& d) {
         p["characteristicVelocity"] = c.number("characteristicVelocity", Range::positive());
     }
     s.bonds = readBonds(d.sub("bonds"), s.types);
+    for (const auto& pair : s.bonds.pairs)
+        if (pair.youngsModulus == 0 && contactLaw(s.contact.type).unloadingStiffness(s.contact, {1e-4, 1e-6, 1e7, 0.3, 2000, 1e-4, 0}, 1e-5) == 0)
+            d.sub("bonds").fail("pairs", "the contact model " + s.contact.type +
+                                             " gives no unloading stiffness for a bond to take over: give each pair a "
+                                             "youngsModulus (Pa)");
     const Dict coh = d.sub("cohesion");
     s.contact.cohesion = coh.word("type", {"none", "sjkr", "sjkr2"});
     if (s.contact.cohesion != "none") s.contact.cohesionEnergyDensity = coh.number("energyDensity", Range::atLeast(0));

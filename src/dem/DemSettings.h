@@ -47,7 +47,9 @@ struct ContactModel {
 // material across the contact, made where the compact was pressed (dem.yaml bonds.pairs).
 struct BondPairSettings {
     int typeA = 0, typeB = 0;   // 0-based indices into DemSettings::types
-    double youngsModulus = 0;   // Pa, the bond material: normal stiffness per area E/(r_i + r_j)
+    // Pa, the bond material: normal stiffness per area E/(r_i + r_j). 0: the bond takes the
+    // contact's own unloading stiffness at the overlap where it forms (it is that contact, welded).
+    double youngsModulus = 0;
     double shearStiffnessRatio = 0; // shear / normal stiffness per area
     double tensileStrength = 0; // Pa, dry
     double shearStrength = 0;   // Pa, dry
@@ -58,7 +60,11 @@ struct BondSettings {
     // Bond radius = radiusMultiplier × the radius of the circle where the two spheres overlap
     // when the bond forms (at the end of the hold): the plastic contact grows with pressure.
     double radiusMultiplier = 1;
-    double dampingRatio = 0;          // of the bond's normal and shear springs (critical = 1)
+    double dampingRatio = 0;          // of the bond's springs (critical = 1)
+    double momentContribution = 1;    // of bending and twist to the stresses that break a bond (Potyondy 2015)
+    // After ejection the tablet rests this long (s), its bonds creeping to the state they are in
+    // (every sample): the residual stress a tablet sheds before it is tested. 0: none.
+    double restTime = 0;
     std::vector<BondPairSettings> pairs;
     // Weakening by water: strength × (1 − (1 − wetStrengthFraction)·min(1, w/fullyWetAt)), w the
     // mean wetness of the two particles (0 dry, 1 soaked).

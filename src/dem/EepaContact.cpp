@@ -45,6 +45,11 @@ public:
                 scalarProperty("eepaX", "adhesionExponent", m.parameter("adhesionExponent"))};
     }
 
+    double unloadingStiffness(const ContactModel& m, const ContactPair&, double overlap) const override {
+        const double n = m.parameter("overlapExponent");
+        return n * m.parameter("unloadingStiffness") * std::pow(overlap, n - 1.0);
+    }
+
     ContactTime contactTime(const ContactModel& m, const ContactPair& p) const override {
         // The unloading branch k2·δ^n is the stiffest: dF/dδ = n·k2·δ^(n−1).
         const double n = m.parameter("overlapExponent"), k2 = m.parameter("unloadingStiffness");

@@ -16,6 +16,11 @@ public:
     std::string liggghtsModel() const override { return "hertz"; }
     std::vector<std::string> properties(const ContactModel&, int) const override { return {}; }
 
+    double unloadingStiffness(const ContactModel&, const ContactPair& p, double overlap) const override {
+        // Elastic: F = 4/3 Y* √(R δ) δ, so dF/dδ = 2 Y* √(R δ).
+        return 2.0 * effectiveModulus(p.youngsModulus, p.poissonRatio) * std::sqrt(p.effectiveRadius * overlap);
+    }
+
     ContactTime contactTime(const ContactModel&, const ContactPair& p) const override {
         // The shorter of the Rayleigh time and the Hertz impact duration at the fastest
         // approach, 2.87·(meff²/(reff·Y*²·v))^(1/5) (Johnson 1985, §11.4).

@@ -47,7 +47,7 @@ double bondRadius(const ParallelBond& b, double radiusI, double radiusJ) {
 }
 
 BondLoad evaluate(ParallelBond& b, const BondBody& i, const BondBody& j, double dt, double strengthFactor,
-                  double dampingRatio, double time) {
+                  double dampingRatio, double time, double momentContribution) {
     BondLoad load;
     if (!b.intact()) return load;
     const Vector axis = j.x - i.x;
@@ -79,8 +79,8 @@ BondLoad evaluate(ParallelBond& b, const BondBody& i, const BondBody& j, double 
     const double compression = kn * (b.length0 - distance); // N, > 0 pushes apart
 
     // P&C eq. 10: the largest stresses on the rim.
-    const double pull = -compression / area, bending = norm(b.bendingMoment) * R / inertia;
-    const double sliding = norm(b.shearForce) / area, twist = std::abs(b.twistingMoment) * R / polar;
+    const double pull = -compression / area, bending = momentContribution * norm(b.bendingMoment) * R / inertia;
+    const double sliding = norm(b.shearForce) / area, twist = momentContribution * std::abs(b.twistingMoment) * R / polar;
     load.pullStress = pull;
     load.bendingStress = bending;
     load.slidingStress = sliding;
@@ -99,12 +99,17 @@ BondLoad evaluate(ParallelBond& b, const BondBody& i, const BondBody& j, double 
     }
 
     Vector force = b.shearForce - compression * n;
+    Vector moment = b.bendingMoment + b.twistingMoment * n;
     if (dampingRatio > 0) {
+        // Dashpots on all four springs, each at `dampingRatio` of its critical value.
         const double meff = i.mass * j.mass / (i.mass + j.mass);
         force = force + (2.0 * dampingRatio * std::sqrt(meff * kn)) * vNormal +
                 (2.0 * dampingRatio * std::sqrt(meff * ks)) * vShear;
+        const double inertiaI = 0.4 * i.mass * i.radius * i.radius, inertiaJ = 0.4 * j.mass * j.radius * j.radius;
+        const double ieff = inertiaI * inertiaJ / (inertiaI + inertiaJ);
+        moment = moment + (2.0 * dampingRatio * std::sqrt(ieff * b.normalStiffness * inertia)) * bendRate +
+                 (2.0 * dampingRatio * std::sqrt(ieff * b.shearStiffness * polar) * twistRate) * n;
     }
-    const Vector moment = b.bendingMoment + b.twistingMoment * n;
     load.forceOnI = force;
     load.torqueOnI = cross(armI, force) + moment;
     load.torqueOnJ = cross(armJ, -1.0 * force) - moment;

@@ -53,8 +53,11 @@ double bondRadius(const ParallelBond& b, double radiusI, double radiusJ);
 // take this step's increment from the relative velocities (velocity-Verlet half-step values,
 // so the increment equals the displacement over the step); dt = 0 re-evaluates the same step.
 // `strengthFactor` (0..1] scales both strengths (wetting). `time` is recorded when it breaks.
-// `dampingRatio` adds dashpots to the normal and shear springs (not counted in the stresses).
+// `dampingRatio` adds dashpots to the normal, shear, bending and twisting springs (not counted in
+// the stresses).
+// `momentContribution` (Potyondy 2015's moment-contribution factor, 0..1) scales the moments'
+// share of the rim stresses that decide failure (not the moments themselves).
 BondLoad evaluate(ParallelBond& b, const BondBody& i, const BondBody& j, double dt, double strengthFactor,
-                  double dampingRatio, double time);
+                  double dampingRatio, double time, double momentContribution = 1.0);
 
 } // namespace tabletsim::dem

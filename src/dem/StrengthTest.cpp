@@ -1,5 +1,8 @@
 #include "StrengthTest.h"
 
+#include <atom.h>
+#include <lammps.h>
+
 #include "core/Case.h"
 #include "core/Error.h"
 #include "core/Log.h"
@@ -60,7 +63,9 @@ StrengthResult runDiametralTest(const Case& c, MPI_Comm comm, const DemSettings&
         throw InputError(tablet.string() + " has no bonds.state, but system/dem.yaml has bonds of type " +
                          dem.bonds.type + ": compact it again with these bonds, or set bonds: {type: none}");
     const double lowerPunch = info.extra["lowerPunch"].as<double>();
-    const fs::path out = c.postProcessing("strengthTest") / tablet.filename();
+    // A wet test beside the dry one: <t>/ dry, <t>_wetness<W>/ wet.
+    const fs::path out = c.postProcessing("strengthTest") /
+                         (tablet.filename().string() + (wetness > 0 ? "_wetness" + num(wetness) : std::string()));
     if (rank == 0) fs::create_directories(out);
     MPI_Barrier(comm);
 
@@ -141,7 +146,27 @@ StrengthResult runDiametralTest(const Case& c, MPI_Comm comm, const DemSettings&
         bonds->attach(lig);
         bonds->read(tablet / "bonds.state");
     }
+    // The tablet at rest on the bench: whatever it still moved with from the press is gone.
+    {
+        auto& a = *lig.lammps().atom;
+        for (int i = 0; i < a.nlocal; ++i)
+            for (int d = 0; d < 3; ++d) a.v[i][d] = a.omega[i][d] = 0.0;
+    }
     lig.run(0, true);
+    if (bonds && dem.bonds.restTime > 0) {
+        // It rests on the bench (no punch under it now, no gravity) as it rested after ejection:
+        // the bonds creep to the state they are in, so the test starts from a tablet at rest.
+        const long long chunk = std::max<long long>(1, std::llround(s.sampleInterval / plan.timeStep));
+        for (double t = 0; t < dem.bonds.restTime; t += chunk * plan.timeStep) {
+            bonds->relax(lig.gatherAll());
+            lig.run(chunk);
+        }
+        bonds->relax(lig.gatherAll());
+        auto& a = *lig.lammps().atom;
+        for (int i = 0; i < a.nlocal; ++i)
+            for (int d = 0; d < 3; ++d) a.v[i][d] = a.omega[i][d] = 0.0;
+        lig.run(0, true);
+    }
     if (bonds && wetness > 0) bonds->setWetness(wetness);
     const auto broken = [&] {
         if (!bonds) return 0LL;
@@ -168,7 +193,13 @@ StrengthResult runDiametralTest(const Case& c, MPI_Comm comm, const DemSettings&
                                                                        "platen A force [N]", "platen B force [N]",
                                                                        "broken bonds [-]"},
                                               io::CsvWriter::Mode::overwrite);
-    double travel = 0, contactAt = -1;
+    // The force a platen feels, averaged over the last `window` samples: a single particle knocked
+    // at first contact is not the tablet failing.
+    constexpr std::size_t window = 10;
+    std::vector<double> recent;
+    double travel = 0, contactAt = -1, smoothPeak = 0;
+    // Failure: the (averaged) force down to failureDrop of its peak, with bonds broken by the test.
+    const long long enoughBroken = std::max<long long>(3, (r.bonds - r.brokenBefore) / 100);
     lig.screenOn(false);
     while (travel < s.maxPlatenTravel * r.diameter) {
         lig.run(sampleSteps);
@@ -177,13 +208,19 @@ StrengthResult runDiametralTest(const Case& c, MPI_Comm comm, const DemSettings&
         const double fA = lig.fixVector("platenA", 0), fB = -lig.fixVector("platenB", 0);
         const long long nBroken = broken();
         if (csv) csv->row({travel / s.platenVelocity, travel, fA, fB, static_cast<double>(nBroken)});
-        const double f = std::max(fA, fB);
+        const double f = 0.5 * (fA + fB);
         if (contactAt < 0 && f > 0) contactAt = travel;
-        if (f > r.peakForce) {
-            r.peakForce = f;
+        recent.push_back(f);
+        if (recent.size() > window) recent.erase(recent.begin());
+        double mean = 0;
+        for (double v : recent) mean += v;
+        mean /= recent.size();
+        if (mean > smoothPeak) {
+            smoothPeak = mean;
+            r.peakForce = mean;
             r.travelAtPeak = travel - std::max(contactAt, 0.0);
         }
-        if (r.peakForce > 0 && f < s.failureDrop * r.peakForce && nBroken > r.brokenBefore) {
+        if (smoothPeak > 0 && mean < s.failureDrop * smoothPeak && nBroken - r.brokenBefore >= enoughBroken) {
             r.broken = true;
             break;
         }

@@ -5,6 +5,7 @@
 // envelope of its particle surfaces. Runs from a compaction/<t>/ folder (LIGGGHTS restart and
 // bonds) in a LIGGGHTS of its own, and leaves that folder as it was:
 //   postProcessing/strengthTest/<t>/diametral.csv   platen travel, force, broken bonds
+//   (<t>_wetness<W>/ for a test with every particle wetted)
 //   postProcessing/strengthTest/<t>/strength.yaml   peak force, tensile strength, failure mode
 //   postProcessing/strengthTest/<t>/particles.vtp   the tablet at the end (bonds left per particle)
 #include "dem/Compaction.h"
@@ -18,7 +19,7 @@ namespace tabletsim::dem {
 
 struct StrengthResult {
     double diameter = 0, thickness = 0; // m, of the envelope before the test
-    double peakForce = 0;               // N, the larger of the two platens' at its peak
+    double peakForce = 0;               // N, the platens' mean force (averaged over 10 samples) at its peak
     double travelAtPeak = 0;            // m, of each platen from first contact
     double tensileStrength = 0;         // Pa, 2F/(π D h)
     double wetness = 0;                 // every particle's, for the test

@@ -152,13 +152,15 @@ struct Bonded {
     std::unique_ptr<BondNetwork> bonds;
 };
 
-BondSettings settings(int types, const std::vector<std::array<double, 3>>& pairs /* a, b, strength */) {
+// modulus 0: the bond takes its contact's unloading stiffness.
+BondSettings settings(int types, const std::vector<std::array<double, 3>>& pairs /* a, b, strength */,
+                      double modulus = youngs) {
     BondSettings s;
     s.type = "parallel";
     s.radiusMultiplier = 1.0;
     s.dampingRatio = 0.0;
     for (const auto& p : pairs)
-        s.pairs.push_back({int(p[0]), int(p[1]), youngs, 0.4, p[2], p[2]});
+        s.pairs.push_back({int(p[0]), int(p[1]), modulus, 0.4, p[2], p[2]});
     (void)types;
     return s;
 }
@@ -230,7 +232,7 @@ TEST(BondInLiggghts, TwoParticleStiffnessAndBreakingForce) {
     const double overlap = 1e-6, d0 = 2 * radius - overlap;
     const BondSettings s = settings(1, {{0, 0, 2e4}});
     Bonded b = bonded(scratch, {-0.5 * d0, 0.5 * d0}, {1, 1}, s, 1e-7, false);
-    b.bonds->form(b.lig->gather());
+    b.bonds->form(b.lig->gather(), {});
     ASSERT_EQ(b.bonds->bonds().size(), 1u);
     // The circle where the spheres overlap: a² = r² − (d0/2)².
     const double R = std::sqrt(radius * radius - 0.25 * d0 * d0), area = pi * R * R;
@@ -267,7 +269,7 @@ TEST(BondInLiggghts, ChainOfThreeBreaksAtItsWeakestBond) {
     const BondSettings s = settings(3, {{0, 1, 4e4}, {1, 2, 2e4}});
     Bonded b = bonded(scratch, {-d0, 0.0, d0}, {1, 2, 3}, s, 1e-7, true);
     b.lig->commands({"group ends id 1 3", "fix holdEnds ends setforce 0.0 0.0 0.0"});
-    b.bonds->form(b.lig->gather());
+    b.bonds->form(b.lig->gather(), {});
     ASSERT_EQ(b.bonds->bonds().size(), 2u);
     auto& a = *b.lig->lammps().atom;
     b.lig->run(0, true);
@@ -291,7 +293,7 @@ TEST(BondInLiggghts, ForcesActInTheStepWhosePositionsMadeThem) {
     const double overlap = 2e-5, d0 = 2 * radius - overlap;
     const BondSettings s = settings(1, {{0, 0, 1e30}});
     Bonded b = bonded(scratch, {-0.5 * d0, 0.5 * d0}, {1, 1}, s, 1e-7, true);
-    b.bonds->form(b.lig->gather());
+    b.bonds->form(b.lig->gather(), {});
     // Pull apart quickly so that the positions change noticeably over one step.
     auto& a = *b.lig->lammps().atom;
     place(*b.lig, 1, -0.5 * d0 - 2e-5);
@@ -317,7 +319,7 @@ TEST(BondInLiggghts, RestartContinuesBitForBit) {
     const auto start = [&](Bonded& b) {
         auto& a = *b.lig->lammps().atom;
         a.x[a.map(3)][1] = 0.3 * radius;
-        b.bonds->form(b.lig->gather());
+        b.bonds->form(b.lig->gather(), {});
         const double v[3][3] = {{0.1, 0.2, -0.1}, {-0.1, 0.0, 0.3}, {0.05, -0.2, 0.1}};
         for (int t = 1; t <= 3; ++t)
             for (int d = 0; d < 3; ++d) {
@@ -420,7 +422,7 @@ TEST(BondInLiggghts, AnUndampedClusterKeepsItsEnergy) {
     a.x[a.map(3)][1] = h;
     a.x[a.map(4)][1] = h / 3;
     a.x[a.map(4)][2] = std::sqrt(2.0 / 3.0) * d0;
-    b.bonds->form(b.lig->gather());
+    b.bonds->form(b.lig->gather(), {});
     ASSERT_EQ(b.bonds->bonds().size(), 6u);
     // Spread 12 µm apart: no contact (whose friction would take energy), every bond stretched.
     for (int t = 1; t <= 4; ++t)
@@ -449,4 +451,55 @@ TEST(BondInLiggghts, AnUndampedClusterKeepsItsEnergy) {
     // Measured 1.5e-3 (velocity Verlet's own swing about the exact energy, dt = 1e-7 s against a
     // period of 0.7 ms); a shear history of the wrong sign throws the spheres out of the box.
     EXPECT_LT(worst, 5e-3);
+}
+
+TEST(BondInLiggghts, TheBondTakesOverItsContact) {
+    // Two spheres pressed to 50 µm with the seed's EEPA: a bond formed there carries the
+    // contact's force (nothing jumps), then alone: pulled 2 µm apart it holds them in tension
+    // (the EEPA contact would have opened within 0.85 µm), and pressed back it gives the same
+    // force (the EEPA contact, opened, would have reset its plastic overlap: the ratchet).
+    const Scratch scratch("takeover");
+    auto lig = std::make_unique<Liggghts>(MPI_COMM_WORLD, scratch.dir / "log.liggghts");
+    ContactModel m;
+    m.type = "edinburgh";
+    m.parameters = {{"loadingStiffness", 1e5}, {"unloadingStiffness", 4e6}, {"adhesionStiffness", 0.0},
+                    {"overlapExponent", 1.5},  {"adhesionExponent", 10.0},   {"pullOffForce", 0.0}};
+    const ContactLaw& law = contactLaw("edinburgh");
+    lig->commands({"atom_style granular", "atom_modify map array", "boundary f f f", "newton off",
+                   "communicate single vel yes", "units si",
+                   "region box block -0.004 0.004 -0.002 0.002 -0.002 0.002 units box", "create_box 1 box",
+                   "neighbor 0.0005 bin", "neigh_modify delay 0",
+                   "fix mE all property/global youngsModulus peratomtype " + num(youngs),
+                   "fix mNu all property/global poissonsRatio peratomtype 0.225",
+                   pairProperty("mRest", "coefficientRestitution", 1, 0.8),
+                   pairProperty("mMu", "coefficientFriction", 1, 0.2),
+                   pairProperty("mMuR", "coefficientRollingFriction", 1, 0.0)});
+    lig->commands(law.properties(m, 1));
+    lig->commands({"pair_style gran model " + law.liggghtsModel() + " tangential history " + law.liggghtsSettings(m),
+                   "pair_coeff * *", "timestep 1e-7", "create_atoms 1 single -0.0006 0 0 units box",
+                   "create_atoms 1 single 0.0006 0 0 units box",
+                   "set atom * diameter " + num(2 * radius) + " density " + num(density)});
+    lig->commands(BondNetwork::commands());
+    BondNetwork bonds(settings(1, {{0, 0, 1e30}}, 0.0), MPI_COMM_WORLD);
+    bonds.attach(*lig);
+    const auto at = [&](double overlap) {
+        place(*lig, 1, -(radius - 0.5 * overlap));
+        place(*lig, 2, radius - 0.5 * overlap);
+        lig->run(0, true);
+        return -forceX(*lig, 1); // > 0 pushes apart
+    };
+    double loaded = 0;
+    for (int s = 1; s <= 50; ++s) loaded = at(1e-6 * s); // the EEPA loading branch to 50 µm
+    EXPECT_NEAR(loaded, 1e5 * std::pow(5e-5, 1.5), 1e-6 * loaded);
+    const auto stiffness = [&](int, int, double ri, double rj, double overlap) {
+        return law.unloadingStiffness(m, {ri * rj / (ri + rj), 0, youngs, 0.225, density, radius, 0}, overlap);
+    };
+    bonds.form(lig->gather(), stiffness);
+    ASSERT_EQ(bonds.bonds().size(), 1u);
+    const double k = stiffness(0, 0, radius, radius, 5e-5); // n k2 δ^(n-1), N/m
+    EXPECT_NEAR(at(5e-5), loaded, 1e-9 * loaded) << "the bond does not carry what the contact carried";
+    EXPECT_NEAR(at(4.8e-5), loaded - k * 2e-6, 1e-6 * loaded) << "2 µm apart: the bond alone, in tension";
+    EXPECT_LT(at(4.8e-5), 0.0);
+    EXPECT_NEAR(at(5e-5), loaded, 1e-9 * loaded) << "pressed back: the same force (no ratchet)";
+    std::cout << "take-over: contact " << loaded << " N at 50 um, bond stiffness " << k << " N/m\n";
 }

@@ -35,3 +35,9 @@ contactModel:
   overlapExponent: 1.5
   adhesionExponent: 10.0
   pullOffForce: 0.0
+bonds:                        # the same bond for every pair (the seed gives one material for both)
+  type: parallel
+  pairs:
+    - {types: [api, api], youngsModulus: contact, shearStiffnessRatio: 0.4, tensileStrength: 3.0e5, shearStrength: 3.0e5}
+    - {types: [api, excipient], youngsModulus: contact, shearStiffnessRatio: 0.4, tensileStrength: 3.0e5, shearStrength: 3.0e5}
+    - {types: [excipient, excipient], youngsModulus: contact, shearStiffnessRatio: 0.4, tensileStrength: 3.0e5, shearStrength: 3.0e5}
