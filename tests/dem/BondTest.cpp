@@ -247,7 +247,9 @@ TEST(BondInLiggghts, TwoParticleStiffnessAndBreakingForce) {
         b.lig->run(0, true);
         const double f = forceX(*b.lig, 1);
         if (!b.bonds->bonds()[0].intact()) break;
-        EXPECT_NEAR(f, k * stretch, 1e-9 * k * stretch) << "stretch " << stretch;
+        // From the bond's rest length: it carries the (soft) contact's force it took over.
+        const double fromRest = d0 + stretch - b.bonds->bonds()[0].length0;
+        EXPECT_NEAR(f, k * fromRest, 1e-9 * k * fromRest) << "stretch " << stretch;
         lastForce = f;
         lastStretch = stretch;
     }
@@ -307,7 +309,8 @@ TEST(BondInLiggghts, ForcesActInTheStepWhosePositionsMadeThem) {
         const double d = a.x[a.map(2)][0] - a.x[a.map(1)][0];
         // The force at the end of the step is the bond at the step's new positions (a force
         // applied a step late would be the one of d − 4e-7 m, 1 % smaller).
-        EXPECT_NEAR(forceX(*b.lig, 1), k * (d - d0), 1e-9 * k * (d - d0));
+        const double L0 = b.bonds->bonds()[0].length0;
+        EXPECT_NEAR(forceX(*b.lig, 1), k * (d - L0), 1e-9 * k * (d - L0));
     }
 }
 
@@ -319,6 +322,7 @@ TEST(BondInLiggghts, RestartContinuesBitForBit) {
     const auto start = [&](Bonded& b) {
         auto& a = *b.lig->lammps().atom;
         a.x[a.map(3)][1] = 0.3 * radius;
+        b.lig->run(0, true);
         b.bonds->form(b.lig->gather(), {});
         const double v[3][3] = {{0.1, 0.2, -0.1}, {-0.1, 0.0, 0.3}, {0.05, -0.2, 0.1}};
         for (int t = 1; t <= 3; ++t)
@@ -422,6 +426,7 @@ TEST(BondInLiggghts, AnUndampedClusterKeepsItsEnergy) {
     a.x[a.map(3)][1] = h;
     a.x[a.map(4)][1] = h / 3;
     a.x[a.map(4)][2] = std::sqrt(2.0 / 3.0) * d0;
+    b.lig->run(0, true); // the contacts at these positions: a bond inherits its contact's force
     b.bonds->form(b.lig->gather(), {});
     ASSERT_EQ(b.bonds->bonds().size(), 6u);
     // Spread 12 µm apart: no contact (whose friction would take energy), every bond stretched.
@@ -448,9 +453,10 @@ TEST(BondInLiggghts, AnUndampedClusterKeepsItsEnergy) {
     std::cout << "tetrahedron: energy " << start << " J, largest drift " << worst << ", largest elastic share "
               << largestElastic / start << "\n";
     EXPECT_GT(largestElastic, 0.1 * start) << "the springs took up little energy: the test would see nothing";
-    // Measured 1.5e-3 (velocity Verlet's own swing about the exact energy, dt = 1e-7 s against a
-    // period of 0.7 ms); a shear history of the wrong sign throws the spheres out of the box.
-    EXPECT_LT(worst, 5e-3);
+    // Measured 7.3e-7 (velocity Verlet's own swing about the exact energy, dt = 1e-7 s against a
+    // period of 0.7 ms; the bonded pairs' soft contacts are taken off); a shear history of the wrong
+    // sign throws the spheres out of the box, one that leaks energy drifts past the bound.
+    EXPECT_LT(worst, 1e-5);
 }
 
 TEST(BondInLiggghts, TheBondTakesOverItsContact) {
