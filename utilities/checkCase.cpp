@@ -227,12 +227,19 @@ int main(int argc, char** argv) {
                 else
                     o << " (Potyondy & Cundall), formed at every contact at the end of the hold, radius "
                       << b.radiusMultiplier << " x the overlap circle, damping ratio " << b.dampingRatio
-                      << "; wet strength " << b.wetStrengthFraction << " of dry at wetness " << b.fullyWetAt << '\n';
-                for (const auto& pair : b.pairs)
+                      << ", moment contribution " << b.momentContribution << ", rest after ejection " << b.restTime
+                      << " s; wet strength " << b.wetStrengthFraction << " of dry at wetness " << b.fullyWetAt << '\n';
+                for (const auto& pair : b.pairs) {
                     o << "    " << contents.dem->types[pair.typeA].name << "-" << contents.dem->types[pair.typeB].name
-                      << ": E " << pair.youngsModulus << " Pa, shear/normal stiffness " << pair.shearStiffnessRatio
-                      << ", tensile " << pair.tensileStrength << " Pa, shear " << pair.shearStrength
-                      << " Pa (breaks at a strain of " << pair.tensileStrength / pair.youngsModulus << ")\n";
+                      << ": normal stiffness ";
+                    if (pair.youngsModulus > 0)
+                        o << "E/(r_i + r_j) per area, E " << pair.youngsModulus << " Pa (breaks at a strain of "
+                          << pair.tensileStrength / pair.youngsModulus << ")";
+                    else
+                        o << "its contact's unloading stiffness where it forms";
+                    o << ", shear/normal " << pair.shearStiffnessRatio << ", tensile strength " << pair.tensileStrength
+                      << " Pa, shear strength " << pair.shearStrength << " Pa\n";
+                }
             } catch (const InputError& e) {
                 o << "\nCompaction (DEM): ERROR\n" << e.what() << "\n\n";
                 ++errors;

@@ -26,6 +26,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <numbers>
 #include <sstream>
 
@@ -550,13 +551,25 @@ private:
         if (rank_ != 0) return {};
         const auto z = coordination(all);
         std::vector<double> radius = all.radius, mass = all.mass;
+        // Intact bonds per particle (ParaView: colour by it to see where the tablet holds).
+        std::vector<std::int32_t> bonded(all.size(), 0);
+        if (bonds_) {
+            std::map<std::int32_t, std::size_t> byTag;
+            for (std::size_t i = 0; i < all.size(); ++i) byTag[all.tag[i]] = i;
+            for (const auto& b : bonds_->bonds())
+                if (b.intact()) {
+                    ++bonded[byTag.at(b.tagI)];
+                    ++bonded[byTag.at(b.tagJ)];
+                }
+        }
         const std::vector<io::PointArray> arrays{{"radius [m]", 1, std::span<const double>(radius)},
                                                  {"mass [kg]", 1, std::span<const double>(mass)},
                                                  {"type [-]", 1, std::span<const std::int32_t>(all.type)},
                                                  {"id [-]", 1, std::span<const std::int32_t>(all.tag)},
                                                  {"velocity [m/s]", 3, std::span<const double>(all.v)},
                                                  {"force [N]", 3, std::span<const double>(all.f)},
-                                                 {"coordination [-]", 1, std::span<const std::int32_t>(z)}};
+                                                 {"coordination [-]", 1, std::span<const std::int32_t>(z)},
+                                                 {"bonds [-]", 1, std::span<const std::int32_t>(bonded)}};
         io::writeParticles(writer->path() / "particles.vtp", all.x, arrays);
         writer->addStateFile("liggghts.restart");
         if (bonds_ && !bonds_->bonds().empty()) writer->addStateFile("bonds.state");

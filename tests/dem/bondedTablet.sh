@@ -32,8 +32,7 @@ within "diameter / die" "$(v diameter)" "$(v dieDiameter)" 0.03 || fail "the tab
 awk -v i="$(b intact)" -v k="$(b broken)" 'BEGIN { printf "bonds: %d intact, %d broken\n", i, k; exit !(i > 0.5 * (i + k)) }' ||
   fail "fewer than half the bonds survived the unloading and ejection"
 
-# The diametral test, dry and with every particle wet: the strengths in the ratio the bonds were given.
-strengthTest > log.strengthTest 2>&1 || { tail -20 log.strengthTest; fail "strengthTest failed"; }
+# The diametral test, dry (the tutorial's Allrun ran it) and with every particle wet.
 strengthTest -wetness 1 > log.strengthTest.wet 2>&1 || { tail -20 log.strengthTest.wet; fail "strengthTest -wetness 1 failed"; }
 t=$(basename "$last")
 s() { sed -n "s/^$1: \([^ ]*\).*/\1/p" "postProcessing/strengthTest/$2/strength.yaml"; }
