@@ -1,7 +1,7 @@
 #!/bin/bash
 # tutorials/compaction/pureApi -test copied out of the tree: runs, writes every output,
 # conserves particle count and mass through pour, press and eject, draws an unloading branch and
-# leaves a residual (plastic) displacement of at least 5 % of the maximum; a run continued from
+# leaves the residual (plastic) displacement the seed's EEPA gives; a run continued from
 # the poured bed and a run on 2 ranks end within solid fraction ± 1 % and maximum force ± 5 %.
 set -u
 src=$1
@@ -38,8 +38,13 @@ done
 head -n 1 postProcessing/compaction/0/punch.csv | grep -q '^time \[s\],upper punch displacement \[m\],upper punch force \[N\],lower punch force \[N\],die wall radial pressure \[Pa\],upper punch pressure \[MPa\]' ||
   fail "punch.csv columns"
 v() { sed -n "s/^$1: \([^ ]*\).*/\1/p" "$last/tablet.yaml"; }
-awk -v r="$(v residualDisplacement)" -v m="$(v maximumDisplacement)" 'BEGIN { exit !(m > 0 && r >= 0.05 * m) }' ||
-  fail "residual displacement $(v residualDisplacement) is under 5 % of $(v maximumDisplacement)"
+# EEPA with the seed's k2/k1 = 40 unloads 1.7 % of each overlap: the punch comes free after about 1 %
+# of its travel (measured 99.2 %); an elastic bed (no plastic overlap) would give back most of it.
+awk -v r="$(v residualDisplacement)" -v m="$(v maximumDisplacement)" 'BEGIN { exit !(m > 0 && r >= 0.98 * m && r <= 0.999 * m) }' ||
+  fail "residual displacement $(v residualDisplacement) of $(v maximumDisplacement) is outside 98 - 99.9 % (measured 99.2 %)"
+# The stop defines the solid fraction at the punch's lowest point: the last step lands on it.
+awk -v f="$(v solidFractionAtMaximumForce)" 'BEGIN { exit !((f - 0.8)^2 < 1e-8) }' ||
+  fail "solid fraction at the stop $(v solidFractionAtMaximumForce), the stop is 0.8 (to 1e-4)"
 awk -v r="$(v residualDisplacement)" -v m="$(v maximumDisplacement)" -v f="$(v residualDisplacementFraction)" \
   'BEGIN { exit !((f - r / m)^2 < 1e-12) }' || fail "tablet.yaml residualDisplacementFraction $(v residualDisplacementFraction)"
 # The curve has an unloading branch: samples of the unloading punch with a force between the one
