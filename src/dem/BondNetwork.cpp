@@ -232,6 +232,12 @@ void BondNetwork::apply(long long step, int nlocal, double** force) {
     };
     const double weakening = 1.0 - settings_.wetStrengthFraction;
     LAMMPS_NS::FixContactPropertyAtom* stored = contactForces(lmp);
+    if (stored && stored->restart_global + stored->restart_peratom > 0) {
+        // Kept out of restarts: this step's forces mean nothing to a continued run, and LIGGGHTS
+        // 3.8 restoring this fix from a restart corrupts its memory (seen as a crash at exit).
+        if (stored->restart_peratom) lmp.atom->delete_callback(stored->id, 1);
+        stored->restart_global = stored->restart_peratom = 0;
+    }
     // The contact of an intact bond is the bond: its force and torque come off again.
     const auto cancelContact = [&](int i, int partner, double** f) {
         if (!stored) return;
