@@ -230,7 +230,7 @@ StrengthResult runDiametralTest(const Case& c, MPI_Comm comm, const DemSettings&
 
     // Where the test broke bonds: a central crack runs in the loaded plane (y = 0 here).
     const Particles end = lig.gatherAll();
-    std::vector<std::int32_t> left(end.size(), 0);
+    std::vector<std::int32_t> left(end.size(), 0), brokenHere(end.size(), 0);
     if (bonds) {
         long long central = 0;
         std::map<std::int32_t, std::size_t> byTag;
@@ -245,6 +245,8 @@ StrengthResult runDiametralTest(const Case& c, MPI_Comm comm, const DemSettings&
             }
             if (brokenBefore[k]) continue;
             ++r.brokenInTest;
+            ++brokenHere[i];
+            ++brokenHere[j];
             const double y = 0.5 * (end.x[3 * i + 1] + end.x[3 * j + 1]) - centre[1];
             central += std::abs(y) < r.diameter / 6.0;
         }
@@ -258,7 +260,9 @@ StrengthResult runDiametralTest(const Case& c, MPI_Comm comm, const DemSettings&
         const std::vector<io::PointArray> arrays{{"radius [m]", 1, std::span<const double>(radius)},
                                                  {"id [-]", 1, std::span<const std::int32_t>(end.tag)},
                                                  {"type [-]", 1, std::span<const std::int32_t>(end.type)},
-                                                 {"intact bonds [-]", 1, std::span<const std::int32_t>(left)}};
+                                                 {"intact bonds [-]", 1, std::span<const std::int32_t>(left)},
+                                                 {"bonds broken in the test [-]", 1,
+                                                  std::span<const std::int32_t>(brokenHere)}};
         io::writeParticles(out / "particles.vtp", end.x, arrays);
         YAML::Emitter e;
         e << YAML::BeginMap << YAML::Key << "format" << YAML::Value << 1;
