@@ -80,6 +80,11 @@ LAMMPS_NS::FixPropertyAtom* wetnessFix(LAMMPS_NS::LAMMPS& lmp) {
 
 } // namespace
 
+double wetStrengthFactor(const BondSettings& s, double wetnessI, double wetnessJ) {
+    const double w = std::clamp(0.5 * (wetnessI + wetnessJ), 0.0, 1.0);
+    return 1.0 - (1.0 - s.wetStrengthFraction) * std::min(1.0, w / s.fullyWetAt);
+}
+
 BondNetwork::BondNetwork(const BondSettings& settings, MPI_Comm comm) : settings_(settings), comm_(comm) {
     MPI_Comm_size(comm, &ranks_);
 }
@@ -230,7 +235,6 @@ void BondNetwork::apply(long long step, int nlocal, double** force) {
                         a.radius[k],
                         a.rmass[k]};
     };
-    const double weakening = 1.0 - settings_.wetStrengthFraction;
     LAMMPS_NS::FixContactPropertyAtom* stored = contactForces(lmp);
     if (stored && stored->restart_global + stored->restart_peratom > 0) {
         // Kept out of restarts: this step's forces mean nothing to a continued run, and LIGGGHTS
@@ -264,11 +268,7 @@ void BondNetwork::apply(long long step, int nlocal, double** force) {
             }
             continue;
         }
-        double factor = 1.0;
-        if (wet && weakening > 0) {
-            const double w = 0.5 * (wet->vector_atom[i] + wet->vector_atom[j]);
-            factor = 1.0 - weakening * std::min(1.0, std::max(0.0, w) / settings_.fullyWetAt);
-        }
+        const double factor = wet ? wetStrengthFactor(settings_, wet->vector_atom[i], wet->vector_atom[j]) : 1.0;
         const BondLoad load =
             evaluate(b, body(i), body(j), dt, factor, settings_.dampingRatio, time, settings_.momentContribution);
         peak_[n] = std::max({peak_[n], load.tensileStress / (factor * b.tensileStrength),

@@ -29,6 +29,11 @@
 
 namespace tabletsim::dem {
 
+// The weakening rule (dem.yaml bonds.wetting): a bond keeps 1 − (1 − wetStrengthFraction)·
+// min(1, w/fullyWetAt) of its dry strength, w the mean wetness of its two particles, clamped to
+// 0..1 (van der Waals bonding across water keeps ~0.14 of it, DESIGN.md §4).
+double wetStrengthFactor(const BondSettings& settings, double wetnessI, double wetnessJ);
+
 struct BondCounts {
     long long intact = 0, broken = 0;
     std::array<long long, 5> brokenBy{}; // by ParallelBond::Failure

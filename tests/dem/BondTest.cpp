@@ -143,6 +143,18 @@ TEST(ParallelBond, BreaksAtItsStrengthAndStaysBroken) {
     EXPECT_NEAR(bondRadius(shrink, radius, small.radius), 0.8 * R, 1e-15);
 }
 
+TEST(ParallelBond, WetBondsKeepTheDesignedShareOfTheirStrength) {
+    BondSettings s;
+    s.wetStrengthFraction = 0.14;
+    s.fullyWetAt = 0.5;
+    EXPECT_DOUBLE_EQ(wetStrengthFactor(s, 0.0, 0.0), 1.0);
+    EXPECT_DOUBLE_EQ(wetStrengthFactor(s, 0.5, 0.5), 0.14);
+    EXPECT_DOUBLE_EQ(wetStrengthFactor(s, 1.0, 0.0), 0.14);          // the mean of the two
+    EXPECT_DOUBLE_EQ(wetStrengthFactor(s, 0.25, 0.25), 1.0 - 0.86 * 0.5); // linear up to fullyWetAt
+    EXPECT_DOUBLE_EQ(wetStrengthFactor(s, 2.0, 2.0), 0.14);          // clamped
+    EXPECT_DOUBLE_EQ(wetStrengthFactor(s, -1.0, 0.0), 1.0);
+}
+
 // ---- in LIGGGHTS ----
 
 // Spheres of radius r on the x axis at `xs`, of the given types (1-based), soft Hertz contacts,
