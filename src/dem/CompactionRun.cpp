@@ -188,7 +188,13 @@ public:
         eject();
         logBondLoads("after ejection");
         rest();
-        checkCount("eject");
+        // Out of the die a bonded tablet can shed a particle (a broken bond gives back its energy):
+        // one that flew out of LIGGGHTS' box is counted off the tablet, not an error.
+        lostFromBox_ = p_.particleCount - lig.particleCount();
+        if (lostFromBox_ > 0)
+            Log::warning(std::to_string(lostFromBox_) +
+                         " particles left LIGGGHTS' box after the ejection (knocked off the tablet); tablet.yaml "
+                         "counts them off the tablet");
         const std::string last = writeFolder("ejected", true);
         summary_.steps = lig.step() - firstStep;
         summary_.wallTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -610,7 +616,7 @@ private:
             ++summary_.particleCount;
             summary_.mass += all.mass[i];
         }
-        offTablet_ = static_cast<long long>(all.size()) - summary_.particleCount;
+        offTablet_ = static_cast<long long>(all.size()) - summary_.particleCount + lostFromBox_;
         if (offTablet_ > 0)
             Log::warning(std::to_string(offTablet_) + " particles rolled off the ejected tablet: tablet.yaml counts the " +
                          std::to_string(summary_.particleCount) + " on the lower punch");
@@ -685,7 +691,9 @@ private:
         e << YAML::Key << "format" << YAML::Value << 1;
         e << YAML::Key << "particleCount" << YAML::Value << summary_.particleCount;
         e << YAML::Key << "totalMass" << YAML::Value << summary_.mass << YAML::Comment("kg");
-        e << YAML::Key << "particlesOffTablet" << YAML::Value << offTablet_ << YAML::Comment("rolled off at ejection");
+        e << YAML::Key << "particlesOffTablet" << YAML::Value << offTablet_
+          << YAML::Comment("rolled off at ejection (or flew out of the box)");
+        e << YAML::Key << "particlesLostFromBox" << YAML::Value << lostFromBox_;
         e << YAML::Key << "types" << YAML::Value << YAML::BeginSeq;
         double apiMass = 0;
         for (std::size_t t = 0; t < dem_.types.size(); ++t) {
@@ -840,7 +848,7 @@ private:
     double contactDisplacement_ = -1;
     std::string input_ = "none";
     std::vector<char> onTablet_;
-    long long offTablet_ = 0;
+    long long offTablet_ = 0, lostFromBox_ = 0;
     std::vector<double> loadPressure_, loadSolidFraction_;
     CompactionSummary summary_;
     std::chrono::steady_clock::time_point lastProgress_;
