@@ -237,7 +237,9 @@ StrengthResult runDiametralTest(const Case& c, MPI_Comm comm, const DemSettings&
         for (std::size_t i = 0; i < end.size(); ++i) byTag[end.tag[i]] = i;
         for (std::size_t k = 0; k < bonds->bonds().size(); ++k) {
             const ParallelBond& b = bonds->bonds()[k];
-            const std::size_t i = byTag.at(b.tagI), j = byTag.at(b.tagJ);
+            const auto ti = byTag.find(b.tagI), tj = byTag.find(b.tagJ);
+            if (ti == byTag.end() || tj == byTag.end()) continue; // a particle that left the box
+            const std::size_t i = ti->second, j = tj->second;
             if (b.intact()) {
                 ++left[i];
                 ++left[j];
