@@ -30,13 +30,10 @@ int main(int argc, char** argv) {
             const Dict decompose = c.dictionary("decompose");
             checkRanks(readDecomposition(decompose), app.ranks(), decompose);
         }
-        const Dict demDict = c.dictionary("dem");
-        const Dict compressionDict = c.dictionary("compression");
-        const dem::DemSettings dem = dem::readDemSettings(demDict);
-        const dem::CompressionSettings compression = dem::readCompressionSettings(compressionDict);
-        demDict.checkUnknown();
-        compressionDict.checkUnknown();
-        const dem::CompactionPlan plan = dem::planCompaction(c, dem, compression, compressionDict);
+        const dem::DemCase input = dem::readDemCase(c);
+        const dem::DemSettings& dem = input.dem;
+        const dem::CompressionSettings& compression = input.compression;
+        const dem::CompactionPlan& plan = input.plan;
 
         auto& o = Log::out();
         o << std::setprecision(5) << "Die: diameter " << 2e3 * plan.dieRadius << " mm, depth " << plan.dieDepth * 1e3

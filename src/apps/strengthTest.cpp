@@ -30,13 +30,10 @@ int main(int argc, char** argv) {
             const Dict decompose = c.dictionary("decompose");
             checkRanks(readDecomposition(decompose), app.ranks(), decompose);
         }
-        const Dict demDict = c.dictionary("dem");
-        const Dict compressionDict = c.dictionary("compression");
-        const dem::DemSettings dem = dem::readDemSettings(demDict);
-        const dem::CompressionSettings compression = dem::readCompressionSettings(compressionDict);
-        demDict.checkUnknown();
-        compressionDict.checkUnknown();
-        const dem::CompactionPlan plan = dem::planCompaction(c, dem, compression, compressionDict);
+        const dem::DemCase input = dem::readDemCase(c);
+        const dem::DemSettings& dem = input.dem;
+        const dem::CompressionSettings& compression = input.compression;
+        const dem::CompactionPlan& plan = input.plan;
         const double wetness = app.number("wetness").value_or(0.0);
         if (wetness < 0 || wetness > 1) throw InputError("-wetness " + std::to_string(wetness) + ": give 0 .. 1");
         // The tablet: the latest ejected compaction folder, or the one of -time.

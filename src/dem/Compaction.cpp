@@ -78,6 +78,16 @@ TriangleMesh cylinderWall(double radius, double z0, double z1) {
 
 } // namespace
 
+DemCase readDemCase(const Case& c) {
+    const Dict demDict = c.dictionary("dem");
+    const Dict compressionDict = c.dictionary("compression");
+    DemCase d{readDemSettings(demDict), readCompressionSettings(compressionDict), {}};
+    demDict.checkUnknown();
+    compressionDict.checkUnknown();
+    d.plan = planCompaction(c, d.dem, d.compression, compressionDict);
+    return d;
+}
+
 int liggghtsSeed(long long packingSeed) {
     return static_cast<int>(nextPrime(10000 + 1000 * packingSeed));
 }

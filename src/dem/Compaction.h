@@ -48,6 +48,15 @@ struct CompactionPlan {
     std::string dieStl, punchStl; // empty: generated cylinder and discs
 };
 
+// A case's DEM input: dem.yaml and compression.yaml read and checked (unknown keys refused), and
+// the plan made from them.
+struct DemCase {
+    DemSettings dem;
+    CompressionSettings compression;
+    CompactionPlan plan;
+};
+DemCase readDemCase(const Case& c);
+
 // Reads the die (system/geometry.yaml, compression.yaml or constant/geometry STL) and checks the
 // fill, the step and the seeds. InputError at the key to change.
 CompactionPlan planCompaction(const Case& c, const DemSettings& dem, const CompressionSettings& compression,
