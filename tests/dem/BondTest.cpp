@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 #include "MpiEnvironment.h"
+#include "TestSupport.h"
 #include <mpi.h>
 
 #include <cmath>
@@ -39,18 +40,6 @@ std::string num(double v) {
     s << v;
     return s.str();
 }
-
-struct Scratch {
-    fs::path dir;
-    explicit Scratch(const std::string& name)
-        : dir(fs::temp_directory_path() / ("tabletsim-bond-" + name + "-" + std::to_string(::getpid()))) {
-        fs::create_directories(dir);
-    }
-    ~Scratch() {
-        std::error_code ec;
-        fs::remove_all(dir, ec);
-    }
-};
 
 // ---- the bond alone ----
 
@@ -177,12 +166,12 @@ BondSettings settings(int types, const std::vector<std::array<double, 3>>& pairs
     return s;
 }
 
-Bonded bonded(const Scratch& scratch, const std::vector<double>& xs, const std::vector<int>& types,
+Bonded bonded(const tabletsim::test::TempDir& scratch, const std::vector<double>& xs, const std::vector<int>& types,
               const BondSettings& s, double dt, bool integrate, const std::string& restart = {},
               double restitution = 0.8) {
     Bonded b;
     const int ntypes = *std::max_element(types.begin(), types.end());
-    b.lig = std::make_unique<Liggghts>(MPI_COMM_WORLD, scratch.dir / (restart.empty() ? "log.liggghts" : "log.liggghts.restart"));
+    b.lig = std::make_unique<Liggghts>(MPI_COMM_WORLD, scratch.path() / (restart.empty() ? "log.liggghts" : "log.liggghts.restart"));
     auto& lig = *b.lig;
     ContactModel hertz;
     hertz.type = "hertz";
@@ -239,7 +228,7 @@ double forceX(Liggghts& lig, int tag) {
 }
 
 TEST(BondInLiggghts, TwoParticleStiffnessAndBreakingForce) {
-    const Scratch scratch("two");
+    const tabletsim::test::TempDir scratch;
     // A small overlap: the bond breaks at a stretch of sigma_c/k_n = 3.3 µm.
     const double overlap = 1e-6, d0 = 2 * radius - overlap;
     const BondSettings s = settings(1, {{0, 0, 2e4}});
@@ -276,7 +265,7 @@ TEST(BondInLiggghts, TwoParticleStiffnessAndBreakingForce) {
 }
 
 TEST(BondInLiggghts, ChainOfThreeBreaksAtItsWeakestBond) {
-    const Scratch scratch("chain");
+    const tabletsim::test::TempDir scratch;
     const double overlap = 1e-6, d0 = 2 * radius - overlap;
     // Types 1-2 strong, 2-3 weak; the ends are pulled apart at 0.1 mm/s each (slow against the
     // chain's period of about 2 ms, so that neither bond sees a dynamic overshoot).
@@ -303,7 +292,7 @@ TEST(BondInLiggghts, ChainOfThreeBreaksAtItsWeakestBond) {
 }
 
 TEST(BondInLiggghts, ForcesActInTheStepWhosePositionsMadeThem) {
-    const Scratch scratch("step");
+    const tabletsim::test::TempDir scratch;
     const double overlap = 2e-5, d0 = 2 * radius - overlap;
     const BondSettings s = settings(1, {{0, 0, 1e30}});
     Bonded b = bonded(scratch, {-0.5 * d0, 0.5 * d0}, {1, 1}, s, 1e-7, true);
@@ -327,7 +316,7 @@ TEST(BondInLiggghts, ForcesActInTheStepWhosePositionsMadeThem) {
 }
 
 TEST(BondInLiggghts, RestartContinuesBitForBit) {
-    const Scratch scratch("restart");
+    const tabletsim::test::TempDir scratch;
     const double overlap = 2e-5, d0 = 2 * radius - overlap;
     const BondSettings s = settings(1, {{0, 0, 1e30}});
     // Three spheres in a bent chain, shaken: shear, bending and twist all build up.
@@ -357,8 +346,8 @@ TEST(BondInLiggghts, RestartContinuesBitForBit) {
         start(b);
         b.lig->run(0, true);
         b.lig->run(2000);
-        b.lig->execute("write_restart " + (scratch.dir / "half.restart").string());
-        b.bonds->write(scratch.dir / "bonds.state");
+        b.lig->execute("write_restart " + (scratch.path() / "half.restart").string());
+        b.bonds->write(scratch.path() / "bonds.state");
         // LIGGGHTS' set-up, as the continued run does: it evaluates the forces again from
         // full-step velocities (the contact damping sees them), so both runs must do it.
         b.lig->run(0, true);
@@ -366,21 +355,18 @@ TEST(BondInLiggghts, RestartContinuesBitForBit) {
         once = rows(*b.bonds);
     }
     {
-        Bonded b = bonded(scratch, {}, {1}, s, 1e-7, true, (scratch.dir / "half.restart").string());
-        b.bonds->read(scratch.dir / "bonds.state");
+        Bonded b = bonded(scratch, {}, {1}, s, 1e-7, true, (scratch.path() / "half.restart").string());
+        b.bonds->read(scratch.path() / "bonds.state");
         b.lig->run(0, true);
         b.lig->run(2000);
         twice = rows(*b.bonds);
     }
     {   // Read and written again, the bond file is the same bytes.
         BondNetwork n(s, MPI_COMM_WORLD);
-        n.read(scratch.dir / "bonds.state");
-        n.write(scratch.dir / "again.state");
-        const auto bytes = [](const fs::path& f) {
-            std::ifstream in(f, std::ios::binary);
-            return std::string(std::istreambuf_iterator<char>(in), {});
-        };
-        EXPECT_EQ(bytes(scratch.dir / "bonds.state"), bytes(scratch.dir / "again.state"));
+        n.read(scratch.path() / "bonds.state");
+        n.write(scratch.path() / "again.state");
+        EXPECT_EQ(tabletsim::test::readFile(scratch.path() / "bonds.state"),
+                  tabletsim::test::readFile(scratch.path() / "again.state"));
     }
     ASSERT_EQ(once.size(), twice.size());
     double largest = 0;
@@ -427,7 +413,7 @@ TEST(BondInLiggghts, AnUndampedClusterKeepsItsEnergy) {
     // Four spheres in a tetrahedron, all six pairs bonded, shaken and spun: the bonds' springs
     // exchange energy with the motion but add none (a wrong sign in a moment or in the shear
     // history makes a mode grow).
-    const Scratch scratch("energy");
+    const tabletsim::test::TempDir scratch;
     // An overlap of 10 µm: bond discs of 71 µm, so that bending and twist are stiff enough to
     // swing several times in the 10 ms run.
     const double d0 = 2 * radius - 1e-5;
@@ -476,8 +462,8 @@ TEST(BondInLiggghts, TheBondTakesOverItsContact) {
     // contact's force (nothing jumps), then alone: pulled 2 µm apart it holds them in tension
     // (the EEPA contact would have opened within 0.85 µm), and pressed back it gives the same
     // force (the EEPA contact, opened, would have reset its plastic overlap: the ratchet).
-    const Scratch scratch("takeover");
-    auto lig = std::make_unique<Liggghts>(MPI_COMM_WORLD, scratch.dir / "log.liggghts");
+    const tabletsim::test::TempDir scratch;
+    auto lig = std::make_unique<Liggghts>(MPI_COMM_WORLD, scratch.path() / "log.liggghts");
     ContactModel m;
     m.type = "edinburgh";
     m.parameters = {{"loadingStiffness", 1e5}, {"unloadingStiffness", 4e6}, {"adhesionStiffness", 0.0},
