@@ -40,7 +40,12 @@ SolidField movingSolid(const std::vector<float>& eps, const std::vector<float>& 
 
 TEST(RotatingCylinder, CouetteProfileWithinTwoPercentAt40CellsAcrossTheGap) {
     const double Ri = 20.3, Ro = 60.3, tipSpeed = 0.05, omega = tipSpeed / Ri, tau = 1.0;
-    const int n = int(2 * Ro) + 4;
+    // 5.7 cells of solid beyond R_o at each edge of the periodic box. With 1.7 the wall there was
+    // two wholly covered cells, neither interior, so neither damped (coveredRelaxation): they
+    // passed the wall's shear on to the liquid's periodic image, and the outer torque came out
+    // 22 % low (T_i + T_o = −0.21 of the exact torque). 2.7, 3.7, 4.7 cells left −5.8e-3,
+    // −7.4e-4, −9.5e-5 of it.
+    const int n = 2 * int(Ro + 6);
     const double c = 0.5 * n; // axis at the box centre
     FlowField<double> field({n, n, 1});
     const std::size_t cells = field.cells();
@@ -95,14 +100,17 @@ TEST(RotatingCylinder, CouetteProfileWithinTwoPercentAt40CellsAcrossTheGap) {
     const double exactTorque = 4 * M_PI * nu * omega * Ri * Ri * Ro * Ro / (Ro * Ro - Ri * Ri);
     const double inner = psmLoad(field, innerCells, solid, p.omega, c, c, 0, 1).torqueZ;
     const double outer = psmLoad(field, outerCells, solid, p.omega, c, c, 0, 1).torqueZ;
-    std::printf("torque per unit length: inner %.5e, outer %.5e, exact -/+%.5e: errors %.2f %%, %.2f %%\n", inner,
-                outer, exactTorque, 100 * (-inner / exactTorque - 1), 100 * (outer / exactTorque - 1));
-    // Bound: the PSM wall sits within a fraction of a cell of R_i (the profile's 1.2 %); the
-    // torque goes with R_i² R_o²/(R_o² − R_i²): 3 %. Measured −1.2 %. The turning cylinder is the
-    // paddle's path. The resting outer one is printed, not asserted: its sum came out 22 % low
-    // (its wholly solid cells, damped by the interior mask, exchanged 10 % of it before their
-    // relaxation changed), open in docs/validation.md.
+    std::printf("torque per unit length: inner %.5e, outer %.5e, exact -/+%.5e: errors %.2f %%, %.2f %%; "
+                "inner + outer %.2e of exact\n",
+                inner, outer, exactTorque, 100 * (-inner / exactTorque - 1), 100 * (outer / exactTorque - 1),
+                (inner + outer) / exactTorque);
+    // Bound: the PSM walls sit within a fraction of a cell of R_i and R_o (the profile's 1.2 %);
+    // the torque goes with R_i² R_o²/(R_o² − R_i²): 3 %. Measured −1.24 % (inner), −1.25 % (outer).
     EXPECT_NEAR(-inner / exactTorque, 1.0, 0.03);
+    EXPECT_NEAR(outer / exactTorque, 1.0, 0.03);
+    // Steady state: what the fluid takes from the inner cylinder it gives to the outer one.
+    // Measured −1.1e-5 of the exact torque; one cell less of margin gives −9.5e-5.
+    EXPECT_LT(std::abs(inner + outer) / exactTorque, 3e-5);
 }
 
 namespace {
