@@ -8,8 +8,10 @@ writeFormat: binary      # binary | ascii (VTK files)
 spinUp:
   endTime: 30            # s of paddle time at most; stops earlier once the flow is developed
   writeInterval: 5       # s
-  developedFlow:         # stop once the revolution-averaged mean kinetic energy and paddle
-    tolerance: 0.01      # torque each change by less than this from one revolution to the next
+  developedFlow:         # stop once the revolution means of the mean kinetic energy and of the
+    tolerance: 0.01      # paddle torque each drift by less than this (relative) over the window,
+    window: 5            # revolutions, on a least-squares line, or by less than the line's own
+                         # 95 % confidence (the trend lost in the scatter)
     samplesPerRevolution: 36   # kinetic energy samples (and torque.csv rows); the torque is summed once per degree
     minimumRevolutions: 3
 dissolution:

@@ -53,6 +53,8 @@ Control readControl(const Dict& d) {
     c.developedFlow.samplesPerRevolution =
         static_cast<int>(developed.integer("samplesPerRevolution", Range::between(1, 10000)));
     c.developedFlow.minimumRevolutions = static_cast<int>(developed.integer("minimumRevolutions", Range::between(2, 100000)));
+    // A line through fewer than 5 means has too little scatter left to judge it by.
+    c.developedFlow.window = static_cast<int>(developed.integer("window", Range::between(5, 1000)));
     c.dissolution = readStage(d.sub("dissolution"));
     const Dict functions = d.sub("functions");
     for (const auto& name : functions.userKeys()) c.functions.push_back(readFunction(name, functions.sub(name)));

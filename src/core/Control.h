@@ -26,13 +26,17 @@ struct FunctionObject {
     double writeInterval = 0;                            // s; 0: every step that writes
 };
 
-// When the spin-up counts the flow as developed: the revolution-averaged volume-mean kinetic
-// energy and paddle torque each change by less than `tolerance` (relative) from one revolution
-// to the next; the energy sampled `samplesPerRevolution` times a revolution, the torque once per degree.
+// When the spin-up counts the flow as developed: over the last `window` revolutions the trend of
+// the revolution means of the volume-mean kinetic energy and of the paddle torque, each a
+// least-squares line, moves the mean by less than `tolerance` (relative) over the window, or by
+// less than its own 95 % confidence half-width (the trend is lost in the scatter); and at least
+// minimumRevolutions counted. The energy is sampled `samplesPerRevolution` times a revolution,
+// the torque once per degree.
 struct DevelopedFlow {
     double tolerance = 0.01;
     int samplesPerRevolution = 36;
     int minimumRevolutions = 3;
+    int window = 5;
 };
 
 struct Control {

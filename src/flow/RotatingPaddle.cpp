@@ -96,10 +96,15 @@ RotatingPaddle::RotatingPaddle(const TriangleMesh& paddle, const UspDimensions& 
     }
     for (std::size_t c = 0; c < rim.size(); ++c)
         if (rim[c] && !inAnnulus[c]) rim_.push_back(c);
-    // The shaft (and whatever of the paddle lies outside the annulus) once, at angle 0.
+    // The shaft (and whatever of the paddle lies outside the annulus) once, at angle 0, up to the
+    // liquid surface. Above it the shaft would turn inside the resting solid that closes the
+    // lattice, which no liquid touches (the free-slip pass replaces all that comes down): its
+    // exchange with that solid was 12.6 % of the torque at 2 mm (docs/validation.md).
     shaft_ = insideFraction(paddle, box);
+    const double surface = fillHeight(dims);
+    const std::size_t layer = std::size_t(box.n[0]) * std::size_t(box.n[1]);
     for (std::size_t c = 0; c < shaft_.size(); ++c) {
-        if (inAnnulus[c]) shaft_[c] = 0.0f;
+        if (inAnnulus[c] || box.origin[2] + (double(c / layer) + 0.5) * dx > surface) shaft_[c] = 0.0f;
         if (shaft_[c] > 0.0f) shaftCells_.push_back(c);
     }
 

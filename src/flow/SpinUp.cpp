@@ -74,13 +74,46 @@ double powerNumber(double torque, double omega, double density, double diameter)
 
 namespace {
 
-// The revolution-averaged means and their change from one revolution to the next.
+// A series of revolution means judged for a trend (control.yaml developedFlow): the least-squares
+// line through them, its change over the series and the 95 % confidence half-width of that
+// change, both relative to the mean.
+struct Trend {
+    double drift = 1, scatter = 0;
+    bool within(double tolerance) const { return drift < std::max(tolerance, scatter); }
+};
+Trend trendOf(const std::vector<double>& m) {
+    const std::size_t n = m.size();
+    if (n < 3) return {};
+    double kMean = 0.5 * double(n - 1), mean = 0, sxx = 0, sxy = 0;
+    for (const double v : m) mean += v / double(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        sxx += (double(k) - kMean) * (double(k) - kMean);
+        sxy += (double(k) - kMean) * (m[k] - mean);
+    }
+    const double slope = sxy / sxx;
+    double sse = 0;
+    for (std::size_t k = 0; k < n; ++k) sse += std::pow(m[k] - mean - slope * (double(k) - kMean), 2);
+    // Student's t, two-sided 95 %, for n − 2 degrees of freedom.
+    static const double t[] = {12.71, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228};
+    const std::size_t dof = n - 2;
+    const double quantile = dof <= 10 ? t[dof - 1] : (dof < 30 ? 2.1 : 2.0);
+    const double span = double(n - 1), scale = std::max(std::abs(mean), 1e-300);
+    return {std::abs(slope) * span / scale, quantile * std::sqrt(sse / double(dof) / sxx) * span / scale};
+}
+
+// The numbers of a completed revolution's row; and what the revolution in progress has summed.
 struct Criterion {
     long long revolution = 0; // completed revolutions
     double sumEnergy = 0, sumTorque = 0;
     long long energySamples = 0, torqueSamples = 0;
+    // The liquid's books (VesselFlow::liquidTorques) summed at the torque's samples, and its
+    // angular momentum when the revolution began.
+    double sumPaddle = 0, sumWall = 0, sumSurface = 0;
+    double startMomentum = 0, startTime = 0;
+    bool hasStart = false;
     double lastEnergy = 0, lastTorque = 0; // means of the last completed revolution
     bool hasLast = false;
+    std::vector<double> energies, torques; // the means of the last `window` counted revolutions
     // The first revolution the criterion counts: 0 from rest; after a restart that changes the
     // flow (another rpm, a mapped lattice) the first whole one, so the part revolution the run
     // starts in is neither counted towards minimumRevolutions nor compared with.
@@ -101,24 +134,47 @@ struct Criterion {
         n["energySamples"] = energySamples;
         n["torqueSamples"] = torqueSamples;
         n["firstRevolution"] = firstRevolution;
+        n["sumPaddleOnLiquid"] = exactText(sumPaddle);
+        n["sumWallOnLiquid"] = exactText(sumWall);
+        n["sumSurfaceOnLiquid"] = exactText(sumSurface);
+        if (hasStart) {
+            n["startAngularMomentum"] = exactText(startMomentum);
+            n["startTime"] = exactText(startTime);
+        }
         if (hasLast) {
             n["lastKineticEnergy"] = exactText(lastEnergy);
             n["lastTorque"] = exactText(lastTorque);
         }
+        for (std::size_t k = 0; k < energies.size(); ++k) {
+            n["kineticEnergies"].push_back(exactText(energies[k]));
+            n["torques"].push_back(exactText(torques[k]));
+        }
         return n;
     }
     void load(const YAML::Node& n) {
+        const auto number = [&](const char* key) { return n[key] ? std::stod(n[key].as<std::string>()) : 0.0; };
         revolution = n["revolution"].as<long long>();
-        sumEnergy = std::stod(n["sumKineticEnergy"].as<std::string>());
-        sumTorque = std::stod(n["sumTorque"].as<std::string>());
+        sumEnergy = number("sumKineticEnergy");
+        sumTorque = number("sumTorque");
         energySamples = n["energySamples"].as<long long>();
         torqueSamples = n["torqueSamples"].as<long long>();
         firstRevolution = n["firstRevolution"] ? n["firstRevolution"].as<long long>() : 0;
+        sumPaddle = number("sumPaddleOnLiquid");
+        sumWall = number("sumWallOnLiquid");
+        sumSurface = number("sumSurfaceOnLiquid");
+        hasStart = bool(n["startAngularMomentum"]);
+        startMomentum = number("startAngularMomentum");
+        startTime = number("startTime");
         hasLast = bool(n["lastKineticEnergy"]);
-        if (hasLast) {
-            lastEnergy = std::stod(n["lastKineticEnergy"].as<std::string>());
-            lastTorque = std::stod(n["lastTorque"].as<std::string>());
-        }
+        lastEnergy = number("lastKineticEnergy");
+        lastTorque = number("lastTorque");
+        energies.clear();
+        torques.clear();
+        if (n["kineticEnergies"])
+            for (std::size_t k = 0; k < n["kineticEnergies"].size(); ++k) {
+                energies.push_back(std::stod(n["kineticEnergies"][k].as<std::string>()));
+                torques.push_back(std::stod(n["torques"][k].as<std::string>()));
+            }
     }
 };
 
@@ -293,7 +349,12 @@ void mapFields(const Case& target, const fs::path& sourceCase, const std::string
     const std::vector<float>& U = source.fields.at("U [m/s]");
     const std::vector<float>& p = source.fields.at("p [Pa]");
     const std::vector<float>& eps = source.fields.at("solidFraction [-]");
-    flow->setEquilibrium([&](const std::array<double, 3>& x) {
+    // Liquid above the source's last liquid cell centres lies under a free-slip surface (no
+    // gradient of the velocity across it), not a wall: it takes the value at those centres, not
+    // one blended with the solid layer above the surface.
+    const double surface = setup.lattice.fillHeight, topCentre = surface - 0.5 * g.spacing;
+    flow->setEquilibrium([&](std::array<double, 3> x) {
+        if (x[2] > topCentre && x[2] < surface) x[2] = topCentre;
         // The velocity over all 8 cells: in solid cells it is the solid's (0 in the walls, ω × r
         // in the paddle), the no-slip value the liquid beside them takes; measured, weighting by
         // the liquid share instead lost 19 % of the kinetic energy from 4 onto 2 mm. The pressure
@@ -462,11 +523,17 @@ void runSpinUp(const Case& c, MPI_Comm comm, bool dryRun) {
         return w;
     };
     const double diameter = setup.dims.topChord;
-    auto torqueCsv = csv("torque", "torque.csv", {"time [s]", "revolutions [-]", "torque [N m]", "omega [rad/s]",
-                                                  "powerNumber [-]", "kineticEnergy [m2/s2]"});
+    // torque.csv: the torques are means over the samples since the row before (one per degree).
+    auto torqueCsv = csv("torque", "torque.csv",
+                         {"time [s]", "revolutions [-]", "torque [N m]", "omega [rad/s]", "powerNumber [-]",
+                          "kineticEnergy [m2/s2]", "paddleOnLiquid [N m]", "wallOnLiquid [N m]",
+                          "surfaceOnLiquid [N m]", "liquidAngularMomentum [kg m2/s]"});
     auto criterionCsv = csv("developedFlow", "developedFlow.csv",
                             {"revolution [-]", "time [s]", "kineticEnergy [m2/s2]", "torque [N m]", "powerNumber [-]",
-                             "changeKineticEnergy [-]", "changeTorque [-]"});
+                             "changeKineticEnergy [-]", "changeTorque [-]", "trendKineticEnergy [-]",
+                             "scatterKineticEnergy [-]", "trendTorque [-]", "scatterTorque [-]",
+                             "paddleOnLiquid [N m]", "wallOnLiquid [N m]", "surfaceOnLiquid [N m]",
+                             "liquidAngularMomentumRate [N m]", "liquidBudget [N m]", "budgetMismatch [-]"});
     struct Probe {
         const FunctionObject* f;
         std::unique_ptr<io::CsvWriter> out;
@@ -510,15 +577,26 @@ void runSpinUp(const Case& c, MPI_Comm comm, bool dryRun) {
                                 std::vector<std::vector<std::array<double, 4>>>(f.heights.size()), 0, startTime});
 
     const double stepsPerRevolution = u.stepsPerRevolution > 0 ? u.stepsPerRevolution : 1e300;
-    const long long sampleEvery =
-        std::max(1LL, std::llround(stepsPerRevolution / control.developedFlow.samplesPerRevolution));
+    // The torque every torqueEvery steps, uniformly in time; the energy on a multiple of it.
     const long long torqueEvery = std::max(1LL, std::llround(stepsPerRevolution / 360.0));
+    const long long sampleEvery =
+        torqueEvery * std::max(1LL, std::llround(stepsPerRevolution / control.developedFlow.samplesPerRevolution /
+                                                 double(torqueEvery)));
     io::PvdCollection pvd = io::PvdCollection::loadOrCreate(c.root() / "spinUpFlow.pvd");
     if (rank == 0) pvd.dropAfter(startTime);
 
     TimeLoop loop(startTime, startStep, u.dt, control.spinUp, control, flow->cells());
     bool developed = false;
     double densityDeviation = 0; // the largest |ρ/ρ₀ − 1| sampled this revolution (logged)
+    // Torque sums since the last torque.csv row: the shaft's, and the liquid's books.
+    double rowTorque = 0;
+    LiquidTorques rowLiquid;
+    long long rowSamples = 0;
+    if (!criterion.hasStart) {
+        criterion.startMomentum = flow->liquidAngularMomentum();
+        criterion.startTime = startTime;
+        criterion.hasStart = true;
+    }
     while (loop.run()) {
         const double t = loop.time(), tBefore = t - u.dt;
         const double omega = paddleOmega(setup.fluid, tBefore);
@@ -526,13 +604,22 @@ void runSpinUp(const Case& c, MPI_Comm comm, bool dryRun) {
         // The torque the shaft must supply, once per degree of paddle turn: sampled 36 times a
         // revolution its revolution mean scattered by 3–10 % at 2 mm (the blade's wake), every
         // step by 0.5–4 %; summing it every step cost 7 % of the run.
-        const bool measure = step % torqueEvery == 0 || step % sampleEvery == 0;
+        const bool measure = step % torqueEvery == 0;
         flow->step(angle, omega, measure);
         angle += omega * u.dt;
         const double torque = measure ? -flow->paddleTorque() : 0.0;
         if (measure) {
+            const LiquidTorques books = flow->liquidTorques();
             criterion.sumTorque += torque;
+            criterion.sumPaddle += books.paddle;
+            criterion.sumWall += books.wall;
+            criterion.sumSurface += books.surface;
             ++criterion.torqueSamples;
+            rowTorque += torque;
+            rowLiquid.paddle += books.paddle;
+            rowLiquid.wall += books.wall;
+            rowLiquid.surface += books.surface;
+            ++rowSamples;
         }
         if (step % sampleEvery == 0) {
             // The mean kinetic energy (a pass over every cell) samplesPerRevolution times a revolution.
@@ -546,9 +633,15 @@ void runSpinUp(const Case& c, MPI_Comm comm, bool dryRun) {
             densityDeviation = std::max(densityDeviation, std::abs(m.extremeDensity - 1.0));
             criterion.sumEnergy += m.kineticEnergy;
             ++criterion.energySamples;
+            const double momentum = flow->liquidAngularMomentum();
+            const double k = 1.0 / double(std::max(1LL, rowSamples));
             if (torqueCsv)
-                torqueCsv->row({t, angle / (2 * std::numbers::pi), torque, omega,
-                                powerNumber(torque, omega, setup.fluid.density, diameter), m.kineticEnergy});
+                torqueCsv->row({t, angle / (2 * std::numbers::pi), rowTorque * k, omega,
+                                powerNumber(rowTorque * k, omega, setup.fluid.density, diameter), m.kineticEnergy,
+                                rowLiquid.paddle * k, rowLiquid.wall * k, rowLiquid.surface * k, momentum});
+            rowTorque = 0;
+            rowLiquid = {};
+            rowSamples = 0;
         }
         for (auto& p : probes) {
             if (t + 0.5 * u.dt < p.next) continue;
@@ -599,32 +692,61 @@ void runSpinUp(const Case& c, MPI_Comm comm, bool dryRun) {
                 pr.samples = 0;
             }
             const double energy = criterion.energySamples ? criterion.sumEnergy / criterion.energySamples : 0.0;
-            const double meanTorque = criterion.sumTorque / double(std::max(1LL, criterion.torqueSamples));
+            const double perSample = 1.0 / double(std::max(1LL, criterion.torqueSamples));
+            const double meanTorque = criterion.sumTorque * perSample;
             const double dE = criterion.hasLast ? relativeChange(energy, criterion.lastEnergy) : 1.0;
             const double dT = criterion.hasLast ? relativeChange(meanTorque, criterion.lastTorque) : 1.0;
+            const bool counted = criterion.revolution > criterion.firstRevolution;
+            const int window = control.developedFlow.window;
+            if (counted) {
+                criterion.energies.push_back(energy);
+                criterion.torques.push_back(meanTorque);
+                if (int(criterion.energies.size()) > window) {
+                    criterion.energies.erase(criterion.energies.begin());
+                    criterion.torques.erase(criterion.torques.begin());
+                }
+            }
+            const Trend trendE = trendOf(criterion.energies), trendT = trendOf(criterion.torques);
+            // The liquid's books over the revolution: the paddle's torque on it is what turns its
+            // angular momentum less what the wall and the surface layer take (torque.csv's paddle
+            // torque is the exchange summed over all of the paddle's cells).
+            const double momentum = flow->liquidAngularMomentum();
+            const double rate = (momentum - criterion.startMomentum) / std::max(t - criterion.startTime, 1e-300);
+            const double wall = criterion.sumWall * perSample, surface = criterion.sumSurface * perSample;
+            const double budget = rate - wall - surface;
+            const double mismatch = (budget - meanTorque) / std::max(std::abs(meanTorque), 1e-300);
             if (criterionCsv)
                 criterionCsv->row({double(criterion.revolution), t, energy, meanTorque,
-                                   powerNumber(meanTorque, omega, setup.fluid.density, diameter), dE, dT});
+                                   powerNumber(meanTorque, omega, setup.fluid.density, diameter), dE, dT, trendE.drift,
+                                   trendE.scatter, trendT.drift, trendT.scatter, criterion.sumPaddle * perSample, wall,
+                                   surface, rate, budget, mismatch});
             o << "Revolution " << criterion.revolution << ": mean kinetic energy " << energy << " m2/s2 ("
               << 100 * dE << " % change), torque " << meanTorque << " N m (" << 100 * dT << " %), Np "
               << powerNumber(meanTorque, omega, setup.fluid.density, diameter) << ", |rho/rho0 - 1| <= "
-              << densityDeviation << '\n';
+              << densityDeviation << "; the liquid's books " << budget << " N m (" << 100 * mismatch
+              << " % of the torque)\n";
             densityDeviation = 0;
             const bool ramping = setup.fluid.rampTime > 0 && t < setup.fluid.rampTime;
             const double tol = control.developedFlow.tolerance;
-            if (!ramping && criterion.hasLast &&
-                criterion.revolution - criterion.firstRevolution >= control.developedFlow.minimumRevolutions && dE < tol &&
-                dT < tol) {
+            const long long needed = std::max<long long>(control.developedFlow.minimumRevolutions, window);
+            if (!ramping && int(criterion.energies.size()) == window &&
+                criterion.revolution - criterion.firstRevolution >= needed && trendE.within(tol) &&
+                trendT.within(tol)) {
                 developed = true;
                 o << "Flow developed after " << criterion.revolution << " revolutions (t = " << t
-                  << " s): kinetic energy and torque changed by less than " << 100 * tol << " % over the last one\n";
+                  << " s): over the last " << window << " the kinetic energy's trend moved it " << 100 * trendE.drift
+                  << " % (95 % confidence " << 100 * trendE.scatter << " %), the torque's " << 100 * trendT.drift
+                  << " % (" << 100 * trendT.scatter << " %), within max(" << 100 * tol << " %, confidence)\n";
                 loop.endNow();
             }
             criterion.lastEnergy = energy;
             criterion.lastTorque = meanTorque;
-            criterion.hasLast = criterion.revolution > criterion.firstRevolution;
+            criterion.hasLast = counted;
             criterion.sumEnergy = criterion.sumTorque = 0;
+            criterion.sumPaddle = criterion.sumWall = criterion.sumSurface = 0;
             criterion.energySamples = criterion.torqueSamples = 0;
+            criterion.startMomentum = momentum;
+            criterion.startTime = t;
         }
         if (!loop.writeNow()) continue;
 

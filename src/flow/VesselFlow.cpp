@@ -46,6 +46,8 @@ public:
         if (slab_.owns(s.lattice.surfaceLayer)) surface_ = lbm::LinkPass(lbm::freeSlipLinks(local_.n, top), local_.n);
         axis_ = {-local_.origin[0] / local_.dx, -local_.origin[1] / local_.dx};
         paddle_.place(0.0, fraction_, flags_);
+        classifyWalls(s.lattice.surfaceLayer);
+        surfaceLocal_ = slab_.toLocal(s.lattice.surfaceLayer);
         // Cells deep inside the resting walls (a third of the box: the corners outside the
         // cylinder, below the bowl, the dead layer above) are not updated. The paddle's cells are
         // flagged turning: none of them counts as resting (the blade sweeps only liquid).
@@ -58,14 +60,25 @@ public:
     void step(double angle, double omega, bool measureTorque) override {
         paddle_.place(angle, fraction_, flags_);
         const lbm::SolidField solid = solidField(omega * setup_.units.dt);
-        if (measureTorque)
-            torque_ = lbm::psmLoad(field_, paddle_.cells(), solid, params_.omega, axis_[0], axis_[1], params_.zFirst,
-                                   params_.zEnd)
-                          .torqueZ *
-                      torqueUnit();
+        const int z0 = params_.zFirst, z1 = params_.zEnd;
+        lbm::SolidLoad paddle, wall;
+        if (measureTorque) {
+            paddle = lbm::psmLoad(field_, paddle_.cells(), solid, params_.omega, axis_[0], axis_[1], z0, z1);
+            wall = lbm::psmLoad(field_, wallPartial_, solid, params_.omega, axis_[0], axis_[1], z0, z1);
+            torque_ = paddle.torqueZ * torqueUnit();
+        }
         kernel_(field_, params_, solid);
         halo_.exchange(field_);
         surface_.apply(field_);
+        if (measureTorque) {
+            // What reached the liquid, read from the populations the next step collides.
+            const auto links = [&](const std::vector<std::size_t>& covered) {
+                return lbm::linkTorque(field_, covered, solid, axis_[0], axis_[1], z0, z1);
+            };
+            liquid_.paddle = (links(paddle_.cells()) - paddle.torqueZPartial) * torqueUnit();
+            liquid_.wall = (links(wallCovered_) - wall.torqueZPartial) * torqueUnit();
+            liquid_.surface = links(surfaceCovered_) * torqueUnit();
+        }
     }
     void placePaddle(double angle) override { paddle_.place(angle, fraction_, flags_); }
     long long steps() const override { return field_.steps(); }
@@ -74,6 +87,19 @@ public:
         double torque = 0;
         MPI_Allreduce(&torque_, &torque, 1, MPI_DOUBLE, MPI_SUM, comm_);
         return torque;
+    }
+    LiquidTorques liquidTorques() const override {
+        double in[3] = {liquid_.paddle, liquid_.wall, liquid_.surface}, out[3];
+        MPI_Allreduce(in, out, 3, MPI_DOUBLE, MPI_SUM, comm_);
+        return {out[0], out[1], out[2]};
+    }
+    double liquidAngularMomentum() const override {
+        const double mine = lbm::liquidAngularMomentum(field_, solidField(0.0), axis_[0], axis_[1], params_.zFirst,
+                                                       params_.zEnd);
+        double all = 0;
+        MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, comm_);
+        // Lattice (mass · cell² / step) → kg m²/s: ρ_f dx³ · dx² / dt.
+        return all * setup_.fluid.density * std::pow(setup_.units.dx, 5) / setup_.units.dt;
     }
 
     FlowMeans means() const override {
@@ -103,7 +129,7 @@ public:
                         const double w = 1.0 - eps[x];
                         ke += w * 0.5 * (j[0] * j[0] + j[1] * j[1] + j[2] * j[2]) / (rho * rho);
                         volume += w;
-                        mass += rho;
+
                         // NaN counts as furthest.
                         const double d = std::isnan(rho) ? INFINITY : std::abs(rho - 1.0);
                         if (d > mine.deviation) mine = {d, rho, local_.index(x, y, z), x, y, z};
@@ -111,6 +137,20 @@ public:
                 }
 #pragma omp critical
             if (mine.before(extreme)) extreme = mine;
+        }
+        // The mass: every slot of the layers below the surface as stored, which at either parity
+        // holds what streaming and collisions keep — what arrives at the layer above the surface
+        // the free-slip pass sends down, and the bottom rank's ghost layer holds what is on its
+        // way back from the deep wall below (a never-updated layer bounces back, two steps later).
+        const int massFrom = slab_.first == 0 ? 0 : 1, massTo = std::min(surfaceLocal_, slab_.count);
+        if (massTo >= massFrom) {
+            const std::size_t begin = local_.index(0, 0, massFrom), end = local_.index(0, 0, massTo + 1);
+            for (int i = 0; i < lbm::D3Q19::q; ++i) {
+                const T* v = field_.slot(i);
+#pragma omp parallel for reduction(+ : mass) schedule(static)
+                for (std::size_t c = begin; c < end; ++c) mass += double(v[c]);
+            }
+            mass += double(end - begin); // the populations are stored shifted: ρ = 1 + Σ f
         }
         double in[3] = {ke, volume, mass}, out[3];
         MPI_Allreduce(in, out, 3, MPI_DOUBLE, MPI_SUM, comm_);
@@ -310,6 +350,35 @@ private:
         b.origin[2] = s.lattice.box.origin[2] + (slab.first - 1) * b.dx;
         return b;
     }
+    // The resting solid's cells that meet the liquid, for its books (liquidTorques): partly
+    // covered ones, and wholly covered ones beside a liquid cell — of the vessel wall, and of the
+    // layer above the free surface apart. The paddle never comes near either (its annulus keeps
+    // a cell from the walls), so they are classified once, with the paddle placed at angle 0.
+    void classifyWalls(int surfaceLayer) {
+        const auto& n = local_.n;
+        const int above = slab_.toLocal(surfaceLayer + 1); // may lie outside this rank's box
+        for (int z = 0; z < n[2]; ++z)
+            for (int y = 0; y < n[1]; ++y)
+                for (int x = 0; x < n[0]; ++x) {
+                    const std::size_t c = local_.index(x, y, z);
+                    if (fraction_[c] <= 0.0f || (flags_[c] & lbm::solidTurning)) continue;
+                    if (fraction_[c] < 1.0f) {
+                        wallPartial_.push_back(c);
+                        continue;
+                    }
+                    bool nearLiquid = false;
+                    for (int i = 1; i < lbm::D3Q19::q && !nearLiquid; ++i) {
+                        const int xz = z + lbm::D3Q19::cz[i];
+                        if (xz < 0 || xz >= n[2]) continue;
+                        const std::size_t x1 = local_.index(wrapped(x + lbm::D3Q19::cx[i], 0),
+                                                            wrapped(y + lbm::D3Q19::cy[i], 1), xz);
+                        nearLiquid = fraction_[x1] < 1.0f;
+                    }
+                    if (nearLiquid) (z == above ? surfaceCovered_ : wallCovered_).push_back(c);
+                }
+    }
+    int wrapped(int v, int a) const { return v < 0 ? v + local_.n[a] : (v >= local_.n[a] ? v - local_.n[a] : v); }
+
     // omegaLattice: the paddle's ω in rad per step; its cells are flagged turning.
     lbm::SolidField solidField(double omegaLattice) const {
         lbm::SolidField solid;
@@ -363,6 +432,9 @@ private:
     lbm::LinkPass surface_;
     std::array<double, 2> axis_{0, 0};
     double torque_ = 0; // this rank's, N·m, of the last step that measured it
+    LiquidTorques liquid_; // this rank's, the same step
+    int surfaceLocal_ = 0; // the surface layer in this rank's layers (maybe outside them)
+    std::vector<std::size_t> wallPartial_, wallCovered_, surfaceCovered_; // classifyWalls()
 };
 
 } // namespace

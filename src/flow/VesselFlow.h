@@ -34,11 +34,21 @@ struct FlowSample {
     double p = 0;
 };
 
+// Torques on the liquid (N·m about the shaft, +z), from what reaches its cells in one step: the
+// paddle's (its partly covered cells' solid term and the links from its wholly covered cells),
+// the vessel wall's, and the solid layer's above the free surface (through the free-slip pass).
+struct LiquidTorques {
+    double paddle = 0, wall = 0, surface = 0;
+};
+
 // Volume means over the liquid (cells weighted by 1 − ε).
 struct FlowMeans {
     double kineticEnergy = 0; // ½|U|², m²/s²
     double liquidVolume = 0;  // m³ (Σ (1 − ε) dx³)
-    double mass = 0;          // lattice mass Σρ over every cell, for drift checks
+    // Lattice mass Σρ over every cell of the layers below the free surface, walls' too: what
+    // streaming, collisions (the solid term included), the free-slip pass and the skipped cells'
+    // bounce-back keep exactly (the solid layer above the surface buffers the free-slip pass).
+    double mass = 0;
     // The lattice density ρ/ρ₀ furthest from 1 in any cell, where (m) and the cell's ε: the
     // weakly compressible flow the LBM models needs |ρ/ρ₀ − 1| ≪ 1 (spinUpFlow watches it).
     double extremeDensity = 1;
@@ -63,6 +73,12 @@ public:
     // Torque of the fluid on the paddle about the shaft (N·m, +z) in the last step that
     // measured it, summed over the ranks.
     virtual double paddleTorque() const = 0;
+    // The liquid's books of that step: what changed its angular momentum, each about the shaft
+    // (N·m, +z, on the liquid; lbm::linkTorque). Their sum is the step's change of the liquid's
+    // angular momentum, exactly (tests/lbm MomentumBudget).
+    virtual LiquidTorques liquidTorques() const = 0;
+    // The liquid's angular momentum about the shaft now (kg m²/s; cells with ε < 1).
+    virtual double liquidAngularMomentum() const = 0;
     virtual FlowMeans means() const = 0;
     virtual FlowSample sample(const std::array<double, 3>& point) const = 0;
     // Mean of cylindrical velocity components (u_r, u_θ, u_z; m/s), speed and p over the cells

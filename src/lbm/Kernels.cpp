@@ -29,14 +29,13 @@ double SolidField::relaxationAt(std::size_t c, int x, int y) const {
     // As the kernel decides (updateLanes, solidLanes): wholly covered, and interior or moving —
     // a stored velocity moves where a component is not zero; else the turning cells move (also
     // while ω is still 0).
-    if (fraction[c] < 1.0f) return 0;
     bool moves = flags && (flags[c] & solidTurning);
     if (velocity[0]) {
         double u[3];
         velocityAt(c, x, y, u);
         moves = u[0] != 0 || u[1] != 0 || u[2] != 0;
     }
-    return interiorAt(c) || moves ? coveredRelaxation : 0;
+    return detail::coveredShare<double, double>(double(fraction[c]), interiorAt(c) ? 1.0 : 0.0, moves ? 1.0 : 0.0);
 }
 
 template <class T>

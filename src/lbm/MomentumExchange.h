@@ -11,9 +11,16 @@
 
 namespace tabletsim::lbm {
 
+// Lists shorter than this run on one thread: waking a team costs more than summing them, and on
+// a shared machine spinning threads stall (the per-cell checks of tests/lbm took 350 s, not 8).
+constexpr std::size_t minCellsPerThread = 4096;
+
 struct SolidLoad {
     double force[3] = {0, 0, 0}; // on the solid, lattice units (mass · cell / step²)
     double torqueZ = 0;          // about the z axis through (axisX, axisY), lattice units
+    // The part of torqueZ from partly covered cells (ε < 1): those hold liquid themselves. A
+    // wholly covered cell's share reaches the liquid only through its links (linkTorque).
+    double torqueZPartial = 0;
 };
 
 // Cells are indices of the field's box; only layers [zFirst, zEnd) count (a slab's own).
@@ -24,8 +31,9 @@ SolidLoad psmLoad(const FlowField<T>& f, const std::vector<std::size_t>& cells, 
     using L = D3Q19;
     const auto n = f.size();
     const std::size_t nx = std::size_t(n[0]), nxy = nx * std::size_t(n[1]);
-    double fx = 0, fy = 0, fz = 0, tz = 0;
-#pragma omp parallel for reduction(+ : fx, fy, fz, tz) schedule(static)
+    double fx = 0, fy = 0, fz = 0, tz = 0, tzPartial = 0;
+    const T tauMinusHalf = T(1) / T(omega0) - T(0.5); // as the kernel's StepConstants
+#pragma omp parallel for reduction(+ : fx, fy, fz, tz, tzPartial) schedule(static) if (cells.size() >= minCellsPerThread)
     for (std::size_t k = 0; k < cells.size(); ++k) {
         const std::size_t c = cells[k];
         const int x = int(c % nx), y = int((c / nx) % std::size_t(n[1])), z = int(c / nxy);
@@ -37,7 +45,7 @@ SolidLoad psmLoad(const FlowField<T>& f, const std::vector<std::size_t>& cells, 
         const double u[3] = {j[0] / rho, j[1] / rho, j[2] / rho};
         double us[3];
         solid.velocityAt(c, x, y, us);
-        const double B = detail::solidWeight(double(solid.fraction[c]), omega0);
+        const double B = double(detail::solidWeight(T(solid.fraction[c]), tauMinusHalf));
         const double keep = 1.0 - solid.relaxationAt(c, x, y);
         double dp[3] = {0, 0, 0};
         for (int i = 0; i < L::q; ++i) {
@@ -52,14 +60,78 @@ SolidLoad psmLoad(const FlowField<T>& f, const std::vector<std::size_t>& cells, 
         fx += Fx;
         fy += Fy;
         fz += Fz;
-        tz += (x + 0.5 - axisX) * Fy - (y + 0.5 - axisY) * Fx;
+        const double t = (x + 0.5 - axisX) * Fy - (y + 0.5 - axisY) * Fx;
+        tz += t;
+        if (solid.fraction[c] < 1.0f) tzPartial += t;
     }
     SolidLoad load;
     load.force[0] = fx;
     load.force[1] = fy;
     load.force[2] = fz;
     load.torqueZ = tz;
+    load.torqueZPartial = tzPartial;
     return load;
+}
+
+// The liquid: the cells not wholly covered (ε < 1), partly covered ones included.
+inline bool holdsLiquid(const SolidField& solid, std::size_t c) { return solid.fraction[c] < 1.0f; }
+
+// Torque about the z axis through (axisX, axisY) that the wholly covered cells among `covered`
+// exert on the liquid in the step just made, through the populations streamed along the links
+// between them and liquid cells: for a link from liquid cell x to covered cell y = x + c_i the
+// liquid gains (x × c_ī) f_ī(x) − (y × c_i) f_i(y) = −(x × c_i)_z [f_ī(x) + f_i(y)], f the whole
+// populations arriving after the step (what the next collision reads). With the partly covered
+// cells' solid term (psmLoad's torqueZPartial, sign reversed) this is all that changes the
+// liquid's angular momentum in a step: streaming within it keeps Σ (x × c_i) f_i, collisions
+// keep each cell's momentum. `covered` may hold cells of the ghost layers; each population is
+// counted by the rank owning the cell it arrived in (layers [zFirst, zEnd)).
+template <class T>
+double linkTorque(const FlowField<T>& f, const std::vector<std::size_t>& covered, const SolidField& solid,
+                  double axisX, double axisY, int zFirst, int zEnd) {
+    using L = D3Q19;
+    const auto n = f.size();
+    const std::size_t nx = std::size_t(n[0]), nxy = nx * std::size_t(n[1]);
+    double tz = 0;
+#pragma omp parallel for reduction(+ : tz) schedule(static) if (covered.size() >= minCellsPerThread)
+    for (std::size_t k = 0; k < covered.size(); ++k) {
+        const std::size_t c = covered[k];
+        if (holdsLiquid(solid, c)) continue;
+        const int yx = int(c % nx), yy = int((c / nx) % std::size_t(n[1])), yz = int(c / nxy);
+        const bool ownY = yz >= zFirst && yz < zEnd;
+        for (int i = 1; i < L::q; ++i) {
+            // (Periodic as the kernel's box; a liquid cell at the x or y edge would make the arm jump.)
+            const int xx = f.wrap(yx - L::cx[i], 0), xy = f.wrap(yy - L::cy[i], 1), xz = f.wrap(yz - L::cz[i], 2);
+            const std::size_t x = f.index(xx, xy, xz);
+            if (!holdsLiquid(solid, x)) continue;
+            const double arm = (xx + 0.5 - axisX) * L::cy[i] - (xy + 0.5 - axisY) * L::cx[i]; // (x × c_i)_z
+            double sum = 0;
+            if (xz >= zFirst && xz < zEnd) sum += double(f.arriving(L::opposite(i), xx, xy, xz)) + L::w[i];
+            if (ownY) sum += double(f.arriving(i, yx, yy, yz)) + L::w[i];
+            tz -= arm * sum;
+        }
+    }
+    return tz;
+}
+
+// The liquid's angular momentum about the z axis, Σ over liquid cells of (x × Σ_i c_i f_i)_z,
+// layers [zFirst, zEnd), from the populations the next collision reads (lattice units).
+template <class T>
+double liquidAngularMomentum(const FlowField<T>& f, const SolidField& solid, double axisX, double axisY, int zFirst,
+                             int zEnd) {
+    const auto n = f.size();
+    double lz = 0;
+#pragma omp parallel for collapse(2) reduction(+ : lz) schedule(static)
+    for (int z = zFirst; z < zEnd; ++z)
+        for (int y = 0; y < n[1]; ++y) {
+            const auto row = f.arrivingRow(y, z);
+            for (int x = 0; x < n[0]; ++x) {
+                if (!holdsLiquid(solid, f.index(x, y, z))) continue;
+                double rho, j[3];
+                row.moments(x, rho, j);
+                lz += (x + 0.5 - axisX) * j[1] - (y + 0.5 - axisY) * j[0];
+            }
+        }
+    return lz;
 }
 
 } // namespace tabletsim::lbm

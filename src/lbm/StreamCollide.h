@@ -189,10 +189,19 @@ template <class V, class T>
 // cell too far into the fluid, 12–16 % L2 error at τ = 0.6, 0.51 and 0.5015; this weighting
 // gives 0.3–1.0 % at all three, so it holds as τ → ½ (tests/lbm, PoiseuillePsm). It is 0 at
 // ε = 0 and 1 at ε = 1, so no branch is needed.
+// tauMinusHalf: τ₀ − ½ of the molecular viscosity (with LES too: the eddy viscosity is not the
+// wall's). The one definition: the kernel and the momentum exchange (MomentumExchange.h) call it.
 template <class V, class T>
-[[gnu::always_inline]] inline V solidWeight(V epsilon, T omega) {
-    const T tm = T(1) / omega - T(0.5);
-    return epsilon * tm / ((T(1) - epsilon) + tm);
+[[gnu::always_inline]] inline V solidWeight(V epsilon, T tauMinusHalf) {
+    return epsilon * tauMinusHalf / ((T(1) - epsilon) + tauMinusHalf);
+}
+
+// The share of the bounced non-equilibrium part a cell's solid term relaxes (updateCell):
+// coveredRelaxation where the cell is wholly covered and either interior or moving, else 0.
+// inside and moves are 1 or 0 (per lane). The one definition, as solidWeight.
+template <class V, class T>
+[[gnu::always_inline]] inline V coveredShare(V epsilon, V inside, V moves) {
+    return inside + moves > T(0) ? (epsilon >= T(1) ? V{} + T(coveredRelaxation) : V{}) : V{};
 }
 
 // What every cell of one kernel call shares, worked out once per call.
@@ -238,7 +247,7 @@ template <class V, class T, class Op, bool Les, bool Psm, bool Forced>
 [[gnu::always_inline]] inline void updateCell(Cell<V>& c, const StepConstants<T>& k, V epsilon, const V* us, V relax = V{}) {
     using P = D3Q19Pairs;
     V B{};
-    if constexpr (Psm) B = epsilon * k.solidTau / ((T(1) - epsilon) + k.solidTau);
+    if constexpr (Psm) B = solidWeight(epsilon, k.solidTau);
     // The force acts on the fluid share (1 − B) of a cell only, its half-step velocity
     // shift included; otherwise a resting solid would carry F/2 of momentum into its wall.
     // (With LES the weight uses the molecular τ₀: the eddy viscosity is not the wall's.)
@@ -361,7 +370,7 @@ template <class V, class T, class Op, bool Les, bool Psm, bool Forced>
             V inside, us[3], moves;
             const bool moving = solidLanes<V, T>(r, x, xs, k, inside, us, moves);
             // Interior cells, and wholly covered cells of a moving solid (SolidField::relaxationAt).
-            const V relax = inside + moves > T(0) ? (eps >= T(1) ? V{} + T(coveredRelaxation) : V{}) : V{};
+            const V relax = coveredShare<V, T>(eps, inside, moves);
             updateCell<V, T, Op, Les, true, Forced>(c, k, eps, moving ? us : nullptr, relax);
             return;
         }

@@ -14,3 +14,9 @@ add_test(NAME case.spinUpFlow
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spinUpFlow.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(case.spinUpFlow PROPERTIES TIMEOUT 600 PROCESSORS 2
   ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# The quickstart's flow at 2 mm, two revolutions: torque, energy, sampling zone against the
+# reference, and the liquid's angular-momentum books against the shaft's torque.
+add_test(NAME case.vessel2mm
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vessel2mm.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(case.vessel2mm PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_NUM_THREADS=1")
