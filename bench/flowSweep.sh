@@ -20,8 +20,9 @@ fresh() { # name dx: a copy of the quickstart with its geometry
 }
 setEnd() { # case endTime writeInterval [noEarlyStop]
     sed -i "s/^  endTime: .*/  endTime: $2/; s/^  writeInterval: .*/  writeInterval: $3/" "$1/system/control.yaml"
-    [ -z "$4" ] || grep -q tolerance "$1/system/control.yaml" ||
-        sed -i 's/^spinUp:/spinUp:\n  developedFlow:\n    tolerance: 1.0e-9/' "$1/system/control.yaml"
+    # (a window longer than the run: the trend test never stops it)
+    [ -z "$4" ] || grep -q "window: 1000" "$1/system/control.yaml" ||
+        sed -i 's/^spinUp:/spinUp:\n  developedFlow:\n    window: 1000/' "$1/system/control.yaml"
 }
 variant() { # case X
     case $2 in

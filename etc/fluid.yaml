@@ -16,3 +16,6 @@ les:
   type: smagorinsky           # none | smagorinsky
   smagorinskyConstant: 0.14
 precision: float              # float | double
+psm:                          # the solid term of walls and paddle (partially saturated cells)
+  weighting: nobleTorczynski  # nobleTorczynski (with tau0) | localTau (with the LES tau) | volumeFraction (B = eps)
+  coveredRelaxation: 0.5      # share of the bounced non-equilibrium part a wholly covered moving cell relaxes, 0..1

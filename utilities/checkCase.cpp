@@ -186,6 +186,8 @@ int main(int argc, char** argv) {
               << "  tau - 1/2 = " << u.tau - 0.5 << ", Ma = " << u.mach << ", cell Reynolds number " << u.cellReynolds
               << "\n  collision " << f.collision << (f.les ? " + Smagorinsky LES" : "") << ", "
               << (f.doublePrecision ? "fp64" : "fp32") << "\n"
+              << "  solid term: weighting " << lbm::solidWeightingNames[std::size_t(f.solidWeighting)]
+              << ", covered cells relax " << f.coveredRelaxation << " of the bounced part\n"
               << "  memory: " << perCell << " bytes per cell" << (concentration ? " (flow + concentration)" : "")
               << " -> " << bytes(perCell * cells) << '\n';
             // The run time from the throughput lbmThroughput measured here (or the documented default).

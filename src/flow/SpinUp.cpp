@@ -7,6 +7,7 @@
 #include "core/NumberText.h"
 #include "core/TimeLoop.h"
 #include "core/TimeName.h"
+#include "analysis/Distributions.h"
 #include "io/CsvWriter.h"
 #include "io/PvdCollection.h"
 #include "io/TimeFolder.h"
@@ -72,15 +73,6 @@ double powerNumber(double torque, double omega, double density, double diameter)
     return torque * omega / (density * n * n * n * std::pow(diameter, 5));
 }
 
-namespace {
-
-// A series of revolution means judged for a trend (control.yaml developedFlow): the least-squares
-// line through them, its change over the series and the 95 % confidence half-width of that
-// change, both relative to the mean.
-struct Trend {
-    double drift = 1, scatter = 0;
-    bool within(double tolerance) const { return drift < std::max(tolerance, scatter); }
-};
 Trend trendOf(const std::vector<double>& m) {
     const std::size_t n = m.size();
     if (n < 3) return {};
@@ -93,13 +85,13 @@ Trend trendOf(const std::vector<double>& m) {
     const double slope = sxy / sxx;
     double sse = 0;
     for (std::size_t k = 0; k < n; ++k) sse += std::pow(m[k] - mean - slope * (double(k) - kMean), 2);
-    // Student's t, two-sided 95 %, for n − 2 degrees of freedom.
-    static const double t[] = {12.71, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228};
-    const std::size_t dof = n - 2;
-    const double quantile = dof <= 10 ? t[dof - 1] : (dof < 30 ? 2.1 : 2.0);
+    // Student's t, two-sided 95 %, with n − 2 degrees of freedom: t² is F(1, n − 2) at 0.95.
+    const double dof = double(n - 2), t = std::sqrt(analysis::fQuantile(0.95, 1.0, dof));
     const double span = double(n - 1), scale = std::max(std::abs(mean), 1e-300);
-    return {std::abs(slope) * span / scale, quantile * std::sqrt(sse / double(dof) / sxx) * span / scale};
+    return {std::abs(slope) * span / scale, t * std::sqrt(sse / dof / sxx) * span / scale};
 }
+
+namespace {
 
 // The numbers of a completed revolution's row; and what the revolution in progress has summed.
 struct Criterion {

@@ -8,8 +8,10 @@
 #include "io/PvdCollection.h"
 #include "io/TimeFolder.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <mpi.h>
 
@@ -22,6 +24,15 @@ FlowSetup readFlowSetup(const Case& c, std::vector<std::string>& warnings, doubl
 
 // The paddle speed (rad/s) at time t with the start-up ramp: linear from rest over rampTime.
 double paddleOmega(const lbm::FluidSettings& f, double t);
+
+// A series of revolution means judged for a trend (control.yaml developedFlow): the change the
+// least-squares line through them makes over the series (drift) and the 95 % confidence
+// half-width of that change (scatter), both relative to the mean. Fewer than 3 means: drift 1.
+struct Trend {
+    double drift = 1, scatter = 0;
+    bool within(double tolerance) const { return drift < std::max(tolerance, scatter); }
+};
+Trend trendOf(const std::vector<double>& means);
 
 // Power number N_p = P / (ρ N³ D⁵), P = torque · ω, N in rev/s, D the blade's top chord.
 double powerNumber(double torque, double omega, double density, double diameter);

@@ -63,8 +63,8 @@ public:
         const int z0 = params_.zFirst, z1 = params_.zEnd;
         lbm::SolidLoad paddle, wall;
         if (measureTorque) {
-            paddle = lbm::psmLoad(field_, paddle_.cells(), solid, params_.omega, axis_[0], axis_[1], z0, z1);
-            wall = lbm::psmLoad(field_, wallPartial_, solid, params_.omega, axis_[0], axis_[1], z0, z1);
+            paddle = lbm::psmLoad(field_, paddle_.cells(), solid, params_, axis_[0], axis_[1]);
+            wall = lbm::psmLoad(field_, wallPartial_, solid, params_, axis_[0], axis_[1]);
             torque_ = paddle.torqueZ * torqueUnit();
         }
         kernel_(field_, params_, solid);
@@ -387,6 +387,8 @@ private:
         solid.spin.omega = omegaLattice;
         solid.spin.axis[0] = axis_[0];
         solid.spin.axis[1] = axis_[1];
+        solid.weighting = setup_.fluid.solidWeighting;
+        solid.coveredRelaxation = setup_.fluid.coveredRelaxation;
         return solid;
     }
     template <class F>

@@ -1,5 +1,6 @@
 #include "FluidSettings.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -33,6 +34,11 @@ FluidSettings readFluidSettings(const Dict& d) {
     s.les = les.word("type", {"none", "smagorinsky"}) == "smagorinsky";
     if (s.les) s.smagorinskyConstant = les.number("smagorinskyConstant", Range::between(0.01, 0.5));
     s.doublePrecision = d.word("precision", {"float", "double"}) == "double";
+    const Dict psm = d.sub("psm");
+    const std::vector<std::string> weightings(solidWeightingNames.begin(), solidWeightingNames.end());
+    const std::string weighting = psm.word("weighting", weightings);
+    s.solidWeighting = SolidWeighting(std::find(weightings.begin(), weightings.end(), weighting) - weightings.begin());
+    s.coveredRelaxation = psm.number("coveredRelaxation", Range{0.0, 1.0, true, true});
     return s;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 // system/fluid.yaml: the medium, the paddle speed and how the lattice Boltzmann flow is run.
+#include "SolidWeighting.h"
 #include "core/Dict.h"
 
 #include <string>
@@ -20,6 +21,9 @@ struct FluidSettings {
     bool les = false;
     double smagorinskyConstant = 0;
     bool doublePrecision = false;
+    // psm: how the solid term acts (StreamCollide.h).
+    SolidWeighting solidWeighting = SolidWeighting::nobleTorczynski;
+    double coveredRelaxation = 0.5;
 };
 
 const std::vector<std::string>& collisionModels();

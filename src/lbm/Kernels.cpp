@@ -35,7 +35,8 @@ double SolidField::relaxationAt(std::size_t c, int x, int y) const {
         velocityAt(c, x, y, u);
         moves = u[0] != 0 || u[1] != 0 || u[2] != 0;
     }
-    return detail::coveredShare<double, double>(double(fraction[c]), interiorAt(c) ? 1.0 : 0.0, moves ? 1.0 : 0.0);
+    return detail::coveredShare<double, double>(double(fraction[c]), interiorAt(c) ? 1.0 : 0.0, moves ? 1.0 : 0.0,
+                                                coveredRelaxation);
 }
 
 template <class T>

@@ -23,16 +23,20 @@ struct SolidLoad {
     double torqueZPartial = 0;
 };
 
-// Cells are indices of the field's box; only layers [zFirst, zEnd) count (a slab's own).
+// Cells are indices of the field's box; only the layers the kernel updates count (p.zFirst,
+// p.zEnd: a slab's own). p: the kernel's parameters (τ₀, and C_s for psm.weighting localTau).
 // axisX, axisY: the axis in cell coordinates (cell x spans [x, x + 1)).
 template <class T>
-SolidLoad psmLoad(const FlowField<T>& f, const std::vector<std::size_t>& cells, const SolidField& solid, double omega0,
-                  double axisX, double axisY, int zFirst, int zEnd) {
+SolidLoad psmLoad(const FlowField<T>& f, const std::vector<std::size_t>& cells, const SolidField& solid,
+                  const KernelParameters& p, double axisX, double axisY) {
     using L = D3Q19;
     const auto n = f.size();
     const std::size_t nx = std::size_t(n[0]), nxy = nx * std::size_t(n[1]);
+    const int zFirst = p.zFirst, zEnd = p.zEnd < 0 ? n[2] : p.zEnd;
     double fx = 0, fy = 0, fz = 0, tz = 0, tzPartial = 0;
-    const T tauMinusHalf = T(1) / T(omega0) - T(0.5); // as the kernel's StepConstants
+    const T tauMinusHalf = T(1) / T(p.omega) - T(0.5); // as the kernel's StepConstants
+    const bool localTau = solid.weighting == SolidWeighting::localTau && p.smagorinsky > 0;
+    const double tau0 = 1.0 / p.omega, lesFactor = 18.0 * std::sqrt(2.0) * p.smagorinsky * p.smagorinsky;
 #pragma omp parallel for reduction(+ : fx, fy, fz, tz, tzPartial) schedule(static) if (cells.size() >= minCellsPerThread)
     for (std::size_t k = 0; k < cells.size(); ++k) {
         const std::size_t c = cells[k];
@@ -45,7 +49,15 @@ SolidLoad psmLoad(const FlowField<T>& f, const std::vector<std::size_t>& cells, 
         const double u[3] = {j[0] / rho, j[1] / rho, j[2] / rho};
         double us[3];
         solid.velocityAt(c, x, y, us);
-        const double B = double(detail::solidWeight(T(solid.fraction[c]), tauMinusHalf));
+        double B = double(detail::solidWeight(T(solid.fraction[c]), tauMinusHalf, solid.weighting));
+        if (localTau) { // the cell's own τ, as the kernel's updateCell
+            Cell<double> cell;
+            for (int i = 0; i < L::q; ++i) cell.f[i] = g[i];
+            cell.moments();
+            cell.equilibria();
+            cell.stress();
+            B = detail::solidWeight(double(solid.fraction[c]), cell.smagorinskyTau(tau0, lesFactor) - 0.5);
+        }
         const double keep = 1.0 - solid.relaxationAt(c, x, y);
         double dp[3] = {0, 0, 0};
         for (int i = 0; i < L::q; ++i) {

@@ -6,6 +6,7 @@
 // for a GCC vector type, several consecutive cells at once.
 #include "CellUpdate.h"
 #include "FlowField.h"
+#include "SolidWeighting.h"
 
 #include <algorithm>
 #include <array>
@@ -27,7 +28,7 @@ enum SolidFlag : std::uint8_t {
 // paddle's shaft face drain at 0.5 mm; ½ damps a chain of such cells nearly as fast as 1 (its
 // slowest non-conserved mode 0.92 against 0.90 a step) and keeps the rotating cylinder's wall
 // where it was (profile error 1.2 % against 1.4 % undamped and 1.7 % with 1).
-constexpr double coveredRelaxation = 0.5;
+constexpr double defaultCoveredRelaxation = 0.5;
 
 // Solid volume fraction ε ∈ [0, 1] per cell and the solid's velocity (lattice units), for the
 // partially saturated cells method (Noble & Torczynski 1998).
@@ -46,6 +47,10 @@ struct SolidField {
         double omega = 0;
         double axis[2] = {0, 0};
     } spin;
+    // How the solid term acts (fluid.yaml psm): B's weighting, and the share of the bounced
+    // non-equilibrium part a wholly covered moving or interior cell relaxes (updateCell).
+    SolidWeighting weighting = SolidWeighting::nobleTorczynski;
+    double coveredRelaxation = defaultCoveredRelaxation;
 
     // The solid velocity at cell c = (x, y, ·), as the kernel takes it.
     void velocityAt(std::size_t c, int x, int y, double u[3]) const {
@@ -191,17 +196,23 @@ template <class V, class T>
 // ε = 0 and 1 at ε = 1, so no branch is needed.
 // tauMinusHalf: τ₀ − ½ of the molecular viscosity (with LES too: the eddy viscosity is not the
 // wall's). The one definition: the kernel and the momentum exchange (MomentumExchange.h) call it.
-template <class V, class T>
-[[gnu::always_inline]] inline V solidWeight(V epsilon, T tauMinusHalf) {
-    return epsilon * tauMinusHalf / ((T(1) - epsilon) + tauMinusHalf);
+template <class V, class U>
+[[gnu::always_inline]] inline V solidWeight(V epsilon, U tauMinusHalf) {
+    using S = typename ScalarOf<V>::type;
+    return epsilon * tauMinusHalf / ((S(1) - epsilon) + tauMinusHalf);
+}
+// B by the chosen weighting (localTau: pass the cell's own τ − ½).
+template <class V, class U>
+[[gnu::always_inline]] inline V solidWeight(V epsilon, U tauMinusHalf, SolidWeighting w) {
+    return w == SolidWeighting::volumeFraction ? epsilon : solidWeight(epsilon, tauMinusHalf);
 }
 
-// The share of the bounced non-equilibrium part a cell's solid term relaxes (updateCell):
-// coveredRelaxation where the cell is wholly covered and either interior or moving, else 0.
-// inside and moves are 1 or 0 (per lane). The one definition, as solidWeight.
+// The share of the bounced non-equilibrium part a cell's solid term relaxes (updateCell): `share`
+// (SolidField::coveredRelaxation) where the cell is wholly covered and either interior or moving,
+// else 0. inside and moves are 1 or 0 (per lane). The one definition, as solidWeight.
 template <class V, class T>
-[[gnu::always_inline]] inline V coveredShare(V epsilon, V inside, V moves) {
-    return inside + moves > T(0) ? (epsilon >= T(1) ? V{} + T(coveredRelaxation) : V{}) : V{};
+[[gnu::always_inline]] inline V coveredShare(V epsilon, V inside, V moves, T share) {
+    return inside + moves > T(0) ? (epsilon >= T(1) ? V{} + share : V{}) : V{};
 }
 
 // What every cell of one kernel call shares, worked out once per call.
@@ -213,6 +224,8 @@ struct StepConstants {
     T tau0, lesFactor;     // τ₀ and 18√2 C_s²
     T solidTau;            // τ₀ − ½ for the PSM weighting
     T spinOmega, spinAxis[2]; // SolidField::spin
+    SolidWeighting weighting; // SolidField::weighting, coveredRelaxation
+    T covered;
 };
 
 // Whether any lane of v is non-zero (v itself for a scalar). One compare into a mask where the
@@ -247,7 +260,9 @@ template <class V, class T, class Op, bool Les, bool Psm, bool Forced>
 [[gnu::always_inline]] inline void updateCell(Cell<V>& c, const StepConstants<T>& k, V epsilon, const V* us, V relax = V{}) {
     using P = D3Q19Pairs;
     V B{};
-    if constexpr (Psm) B = solidWeight(epsilon, k.solidTau);
+    if constexpr (Psm)
+        B = solidWeight(epsilon, k.solidTau,
+                        k.weighting == SolidWeighting::volumeFraction ? k.weighting : SolidWeighting::nobleTorczynski);
     // The force acts on the fluid share (1 − B) of a cell only, its half-step velocity
     // shift included; otherwise a resting solid would carry F/2 of momentum into its wall.
     // (With LES the weight uses the molecular τ₀: the eddy viscosity is not the wall's.)
@@ -264,6 +279,9 @@ template <class V, class T, class Op, bool Les, bool Psm, bool Forced>
     V omega = V{} + k.omega0, omegaMinus = V{} + k.omegaMinus0;
     if constexpr (Les) {
         const V tau = c.smagorinskyTau(k.tau0, k.lesFactor);
+        // (A body force's share above keeps τ₀'s weight: the cell's own τ comes after the moments.)
+        if constexpr (Psm)
+            if (k.weighting == SolidWeighting::localTau) B = solidWeight(epsilon, tau - T(0.5));
         if constexpr (Op::twoRates) {
             // ω⁺ = 1/τ and ω⁻ = (τ − ½)/(Λ + ½(τ − ½)) from one division.
             const V t = tau - T(0.5), d = k.magic + T(0.5) * t;
@@ -284,7 +302,7 @@ template <class V, class T, class Op, bool Les, bool Psm, bool Forced>
         // after ~2000 steps), and the paddle's shaft face at 0.5 mm, whose first covered layer
         // drained to ρ → 0 in a checkerboard over 14 revolutions (docs/stability.md). Interior
         // cells and wholly covered cells of a moving solid (relax > 0) therefore relax the
-        // share coveredRelaxation of that part towards the solid's equilibrium f^eq(ρ, u_s)
+        // share SolidField::coveredRelaxation of that part towards the solid's equilibrium f^eq(ρ, u_s)
         // (every mode but mass decays; relaxing at the fluid's rate, as before, left the
         // slowest at 0.995 a step as ω₀ → 2).
         // Resting walls' cells next to the fluid keep Noble & Torczynski's form: damping them
@@ -370,7 +388,7 @@ template <class V, class T, class Op, bool Les, bool Psm, bool Forced>
             V inside, us[3], moves;
             const bool moving = solidLanes<V, T>(r, x, xs, k, inside, us, moves);
             // Interior cells, and wholly covered cells of a moving solid (SolidField::relaxationAt).
-            const V relax = coveredShare<V, T>(eps, inside, moves);
+            const V relax = coveredShare<V, T>(eps, inside, moves, k.covered);
             updateCell<V, T, Op, Les, true, Forced>(c, k, eps, moving ? us : nullptr, relax);
             return;
         }
@@ -532,6 +550,8 @@ void streamCollide(FlowField<T>& field, const KernelParameters& p, const SolidFi
     k.lesFactor = T(18.0 * 1.4142135623730951) * cs * cs;
     k.solidTau = T(1) / k.omega0 - T(0.5);
     k.spinOmega = T(solid.spin.omega);
+    k.weighting = solid.weighting;
+    k.covered = T(solid.coveredRelaxation);
     for (int a = 0; a < 2; ++a) k.spinAxis[a] = T(solid.spin.axis[a]);
     T* slots[L::q];
     for (int i = 0; i < L::q; ++i) slots[i] = field.slot(i);

@@ -253,3 +253,29 @@ TEST(VesselFlow, DensityWatchFindsTheCellFurthestFromRho0AndStopsTheRun) {
     EXPECT_NO_THROW(checkDensity(fine, 1.5, 300, s.fluid));
     EXPECT_THROW(checkDensity(bump(1.3), 1.5, 300, s.fluid), Error);
 }
+
+// The developed-flow criterion (control.yaml developedFlow): a trend that the scatter of the
+// revolution means does not hide keeps the flow developing; scatter without a trend, or a trend
+// below the tolerance, does not. A 1 % step test passes the rising series below at its first
+// step (each revolution only 0.5 % above the last).
+TEST(DevelopedFlow, TrendOverTheWindowNotAStepBetweenRevolutions) {
+    const std::vector<double> rising{1.000, 1.005, 1.010, 1.015, 1.020}; // 2 % over the window
+    const Trend r = trendOf(rising);
+    EXPECT_NEAR(r.drift, 0.02 / 1.01, 1e-12);
+    EXPECT_LT(r.scatter, 1e-9);
+    EXPECT_FALSE(r.within(0.01));
+    EXPECT_TRUE(r.within(0.03));
+    // ±3 % revolution to revolution around a constant (the blade's wake at 2 mm): no trend.
+    const Trend noisy = trendOf({1.03, 0.97, 1.03, 0.97, 1.03});
+    EXPECT_LT(noisy.drift, noisy.scatter);
+    EXPECT_TRUE(noisy.within(0.01));
+    // The same scatter on a 20 % rise over the window: the trend stands out.
+    const Trend climbing = trendOf({1.03, 1.02, 1.13, 1.12, 1.23});
+    EXPECT_GT(climbing.drift, climbing.scatter);
+    EXPECT_FALSE(climbing.within(0.01));
+    // t for 3 degrees of freedom (3.182): a line with known residuals.
+    const Trend known = trendOf({0.0 + 1, 1.1 + 1, 1.8 + 1, 3.1 + 1, 4.0 + 1});
+    // slope 1.0, residuals 0, 0.1, -0.2, 0.1, 0: s = sqrt(0.06 / 3), SE = s / sqrt(10).
+    EXPECT_NEAR(known.scatter, 3.1824 * std::sqrt(0.06 / 3 / 10) * 4 / 3.0, 1e-3);
+    EXPECT_EQ(trendOf({1.0, 2.0}).drift, 1.0); // too short to judge
+}

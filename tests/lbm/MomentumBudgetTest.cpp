@@ -68,8 +68,10 @@ struct Scene {
             }
         markSolidInterior(fraction, {nxy, nxy, nz}, flags, {0, 0, 0}, {nxy, nxy, nz});
     }
-    SolidField solid(double omega) const {
+    SolidField solid(double omega, SolidWeighting weighting, double covered) const {
         SolidField s;
+        s.weighting = weighting;
+        s.coveredRelaxation = covered;
         s.fraction = fraction.data();
         s.flags = flags.data();
         s.spin.omega = omega;
@@ -85,7 +87,7 @@ struct Worst {
 };
 
 template <class T>
-Worst run(const char* collision, bool les, double tau, bool skipDeepWall) {
+Worst run(const char* collision, bool les, double tau, bool skipDeepWall, SolidWeighting weighting, double covered) {
     Scene scene;
     FlowField<T> field({nxy, nxy, nz});
     KernelParameters p;
@@ -104,14 +106,14 @@ Worst run(const char* collision, bool les, double tau, bool skipDeepWall) {
     double angle = 0;
     for (int step = 0; step < 240; ++step) {
         scene.place(angle);
-        const SolidField solid = scene.solid(omega);
+        const SolidField solid = scene.solid(omega, weighting, covered);
         const bool check = step >= 40 && step % 50 == 0;
         std::vector<double> before; // per updated solid cell: momentum, and the exchange on the solid
         SolidLoad all;
         double lBefore = 0;
         if (check) {
             lBefore = liquidAngularMomentum(field, solid, axis, axis, 0, nz);
-            all = psmLoad(field, scene.solidCells, solid, p.omega, axis, axis, 0, nz);
+            all = psmLoad(field, scene.solidCells, solid, p, axis, axis);
             updated.clear();
             for (const std::size_t c : scene.solidCells) {
                 const int x = int(c % nxy), y = int((c / nxy) % nxy), z = int(c / (nxy * nxy));
@@ -120,7 +122,7 @@ Worst run(const char* collision, bool les, double tau, bool skipDeepWall) {
                 updated.push_back(c);
                 double rho, j[3];
                 field.arrivingRow(y, z).moments(x, rho, j);
-                const SolidLoad one = psmLoad(field, {c}, solid, p.omega, axis, axis, 0, nz);
+                const SolidLoad one = psmLoad(field, {c}, solid, p, axis, axis);
                 before.insert(before.end(), {j[0], j[1], j[2], one.force[0], one.force[1], one.force[2]});
             }
         }
@@ -163,20 +165,25 @@ Worst run(const char* collision, bool les, double tau, bool skipDeepWall) {
 // bar's torque; fp32 8e-6 and 5e-5. Bounds: 1e-9 (fp64), 1e-3 (fp32) — a wrong weight or rule
 // in either (B = ε, the covered rule dropped) moves single cells by far more.
 TEST(MomentumBudget, ExchangeIsTheCollisionsMomentumChangeAndTheLiquidsBooksClose) {
+    using W = SolidWeighting;
     struct Case {
         const char* collision;
         bool les;
         double tau;
         bool skip;
+        W weighting = W::nobleTorczynski;
+        double covered = defaultCoveredRelaxation;
     };
     for (const Case k : {Case{"trt", true, 0.505, false}, Case{"trt", true, 0.505, true}, Case{"bgk", false, 0.6, true},
-                         Case{"regularized", true, 0.501, true}}) {
-        const Worst d = run<double>(k.collision, k.les, k.tau, k.skip);
-        const Worst f = run<float>(k.collision, k.les, k.tau, k.skip);
-        std::printf("%s%s tau %.3f%s: exchange error %.2e (fp64) %.2e (fp32) of the largest cell's; books %.2e (fp64) "
-                    "%.2e (fp32) of the bar's torque %.3e\n",
-                    k.collision, k.les ? " + LES" : "", k.tau, k.skip ? ", deep wall skipped" : "", d.exchange,
-                    f.exchange, d.identity, f.identity, d.barTorque);
+                         Case{"regularized", true, 0.501, true}, Case{"trt", true, 0.505, true, W::localTau, 0.25},
+                         Case{"trt", true, 0.505, true, W::volumeFraction, 1.0}}) {
+        const Worst d = run<double>(k.collision, k.les, k.tau, k.skip, k.weighting, k.covered);
+        const Worst f = run<float>(k.collision, k.les, k.tau, k.skip, k.weighting, k.covered);
+        std::printf("%s%s tau %.3f%s, %s, covered %.2f: exchange error %.2e (fp64) %.2e (fp32) of the largest cell's; "
+                    "books %.2e (fp64) %.2e (fp32) of the bar's torque %.3e\n",
+                    k.collision, k.les ? " + LES" : "", k.tau, k.skip ? ", deep wall skipped" : "",
+                    solidWeightingNames[std::size_t(k.weighting)].data(), k.covered, d.exchange, f.exchange, d.identity,
+                    f.identity, d.barTorque);
         EXPECT_GT(std::abs(d.barTorque), 0.0);
         EXPECT_LT(d.exchange, 1e-9) << k.collision;
         EXPECT_LT(d.identity, 1e-9) << k.collision;

@@ -98,8 +98,8 @@ TEST(RotatingCylinder, CouetteProfileWithinTwoPercentAt40CellsAcrossTheGap) {
             (std::hypot(x + 0.5 - c, y + 0.5 - c) < 0.5 * (Ri + Ro) ? innerCells : outerCells).push_back(i);
         }
     const double exactTorque = 4 * M_PI * nu * omega * Ri * Ri * Ro * Ro / (Ro * Ro - Ri * Ri);
-    const double inner = psmLoad(field, innerCells, solid, p.omega, c, c, 0, 1).torqueZ;
-    const double outer = psmLoad(field, outerCells, solid, p.omega, c, c, 0, 1).torqueZ;
+    const double inner = psmLoad(field, innerCells, solid, p, c, c).torqueZ;
+    const double outer = psmLoad(field, outerCells, solid, p, c, c).torqueZ;
     std::printf("torque per unit length: inner %.5e, outer %.5e, exact -/+%.5e: errors %.2f %%, %.2f %%; "
                 "inner + outer %.2e of exact\n",
                 inner, outer, exactTorque, 100 * (-inner / exactTorque - 1), 100 * (outer / exactTorque - 1),
