@@ -123,13 +123,18 @@ public:
                 for (int y = 0; y < ny; ++y) {
                     const auto row = field_.arrivingRow(y, z);
                     const float* eps = fraction_.data() + local_.index(0, y, z);
+                    // The watch looks at the cells the kernel updates below the surface: the
+                    // skipped deep wall cells and the solid layer above only hold what they bounce
+                    // back or pass on.
+                    const lbm::RowSpan live = z <= surfaceLocal_ ? rows_[std::size_t(y) + std::size_t(ny) * z]
+                                                                 : lbm::RowSpan{};
                     for (int x = 0; x < nx; ++x) {
                         double rho, j[3];
                         row.moments(x, rho, j);
                         const double w = 1.0 - eps[x];
                         ke += w * 0.5 * (j[0] * j[0] + j[1] * j[1] + j[2] * j[2]) / (rho * rho);
                         volume += w;
-
+                        if (x < live.begin || x >= live.end) continue;
                         // NaN counts as furthest.
                         const double d = std::isnan(rho) ? INFINITY : std::abs(rho - 1.0);
                         if (d > mine.deviation) mine = {d, rho, local_.index(x, y, z), x, y, z};
