@@ -102,6 +102,9 @@ struct Criterion {
     // angular momentum when the revolution began.
     double sumPaddle = 0, sumWall = 0, sumSurface = 0;
     double startMomentum = 0, startTime = 0;
+    // Its energy books (VesselFlow::liquidPower): input and solid-term loss at the torque's
+    // samples, the viscous dissipation at the energy's; the kinetic energy (J) when it began.
+    double sumInput = 0, sumSolidTerm = 0, sumViscous = 0, sumStress = 0, startEnergy = 0;
     bool hasStart = false;
     double lastEnergy = 0, lastTorque = 0; // means of the last completed revolution
     bool hasLast = false;
@@ -129,9 +132,14 @@ struct Criterion {
         n["sumPaddleOnLiquid"] = exactText(sumPaddle);
         n["sumWallOnLiquid"] = exactText(sumWall);
         n["sumSurfaceOnLiquid"] = exactText(sumSurface);
+        n["sumInputPower"] = exactText(sumInput);
+        n["sumSolidTermDissipation"] = exactText(sumSolidTerm);
+        n["sumViscousDissipation"] = exactText(sumViscous);
+        n["sumStressDissipation"] = exactText(sumStress);
         if (hasStart) {
             n["startAngularMomentum"] = exactText(startMomentum);
             n["startTime"] = exactText(startTime);
+            n["startKineticEnergy"] = exactText(startEnergy);
         }
         if (hasLast) {
             n["lastKineticEnergy"] = exactText(lastEnergy);
@@ -154,6 +162,11 @@ struct Criterion {
         sumPaddle = number("sumPaddleOnLiquid");
         sumWall = number("sumWallOnLiquid");
         sumSurface = number("sumSurfaceOnLiquid");
+        sumInput = number("sumInputPower");
+        sumSolidTerm = number("sumSolidTermDissipation");
+        sumViscous = number("sumViscousDissipation");
+        sumStress = number("sumStressDissipation");
+        startEnergy = number("startKineticEnergy");
         hasStart = bool(n["startAngularMomentum"]);
         startMomentum = number("startAngularMomentum");
         startTime = number("startTime");
@@ -525,7 +538,9 @@ void runSpinUp(const Case& c, MPI_Comm comm, bool dryRun) {
                              "changeKineticEnergy [-]", "changeTorque [-]", "trendKineticEnergy [-]",
                              "scatterKineticEnergy [-]", "trendTorque [-]", "scatterTorque [-]",
                              "paddleOnLiquid [N m]", "wallOnLiquid [N m]", "surfaceOnLiquid [N m]",
-                             "liquidAngularMomentumRate [N m]", "liquidBudget [N m]", "budgetMismatch [-]"});
+                             "liquidAngularMomentumRate [N m]", "liquidBudget [N m]", "budgetMismatch [-]",
+                             "inputPower [W]", "viscousDissipation [W]", "solidTermDissipation [W]",
+                             "kineticEnergyRate [W]", "energyMismatch [-]", "stressDissipation [W]"});
     struct Probe {
         const FunctionObject* f;
         std::unique_ptr<io::CsvWriter> out;
@@ -584,8 +599,11 @@ void runSpinUp(const Case& c, MPI_Comm comm, bool dryRun) {
     double rowTorque = 0;
     LiquidTorques rowLiquid;
     long long rowSamples = 0;
+    // The liquid's kinetic energy (J) from the volume mean of ½|u|².
+    const auto liquidEnergy = [&](const FlowMeans& m) { return setup.fluid.density * m.kineticEnergy * m.liquidVolume; };
     if (!criterion.hasStart) {
         criterion.startMomentum = flow->liquidAngularMomentum();
+        criterion.startEnergy = liquidEnergy(flow->means());
         criterion.startTime = startTime;
         criterion.hasStart = true;
     }
@@ -596,12 +614,19 @@ void runSpinUp(const Case& c, MPI_Comm comm, bool dryRun) {
         // The torque the shaft must supply, once per degree of paddle turn: sampled 36 times a
         // revolution its revolution mean scattered by 3–10 % at 2 mm (the blade's wake), every
         // step by 0.5–4 %; summing it every step cost 7 % of the run.
-        const bool measure = step % torqueEvery == 0;
-        flow->step(angle, omega, measure);
+        const bool measure = step % torqueEvery == 0, sample = step % sampleEvery == 0;
+        flow->step(angle, omega, measure, sample);
         angle += omega * u.dt;
         const double torque = measure ? -flow->paddleTorque() : 0.0;
         if (measure) {
             const LiquidTorques books = flow->liquidTorques();
+            const LiquidPower power = flow->liquidPower();
+            criterion.sumInput += power.input;
+            criterion.sumSolidTerm += power.solidTerm;
+            if (sample) {
+                criterion.sumViscous += power.viscous;
+                criterion.sumStress += power.viscousFromStress;
+            }
             criterion.sumTorque += torque;
             criterion.sumPaddle += books.paddle;
             criterion.sumWall += books.wall;
@@ -613,7 +638,7 @@ void runSpinUp(const Case& c, MPI_Comm comm, bool dryRun) {
             rowLiquid.surface += books.surface;
             ++rowSamples;
         }
-        if (step % sampleEvery == 0) {
+        if (sample) {
             // The mean kinetic energy (a pass over every cell) samplesPerRevolution times a revolution.
             const FlowMeans m = flow->means();
             checkDensity(m, t, step, setup.fluid); // a NaN cell too: it names where
@@ -707,16 +732,27 @@ void runSpinUp(const Case& c, MPI_Comm comm, bool dryRun) {
             const double wall = criterion.sumWall * perSample, surface = criterion.sumSurface * perSample;
             const double budget = rate - wall - surface;
             const double mismatch = (budget - meanTorque) / std::max(std::abs(meanTorque), 1e-300);
+            // And its energy: the paddle's power against the dissipation and the change of the
+            // kinetic energy (revolution means).
+            const FlowMeans ends = flow->means();
+            const double energyRate = (liquidEnergy(ends) - criterion.startEnergy) / std::max(t - criterion.startTime, 1e-300);
+            const double input = criterion.sumInput * perSample, solidLoss = criterion.sumSolidTerm * perSample;
+            const double viscous = criterion.sumViscous / double(std::max(1LL, criterion.energySamples));
+            const double byStress = criterion.sumStress / double(std::max(1LL, criterion.energySamples));
+            const double energyMismatch =
+                (viscous + solidLoss + energyRate - input) / std::max(std::abs(input), 1e-300);
             if (criterionCsv)
                 criterionCsv->row({double(criterion.revolution), t, energy, meanTorque,
                                    powerNumber(meanTorque, omega, setup.fluid.density, diameter), dE, dT, trendE.drift,
                                    trendE.scatter, trendT.drift, trendT.scatter, criterion.sumPaddle * perSample, wall,
-                                   surface, rate, budget, mismatch});
+                                   surface, rate, budget, mismatch, input, viscous, solidLoss, energyRate,
+                                   energyMismatch, byStress});
             o << "Revolution " << criterion.revolution << ": mean kinetic energy " << energy << " m2/s2 ("
               << 100 * dE << " % change), torque " << meanTorque << " N m (" << 100 * dT << " %), Np "
               << powerNumber(meanTorque, omega, setup.fluid.density, diameter) << ", |rho/rho0 - 1| <= "
               << densityDeviation << "; the liquid's books " << budget << " N m (" << 100 * mismatch
-              << " % of the torque)\n";
+              << " % of the torque), power " << input << " W (dissipated and stored "
+              << 100 * (1 + energyMismatch) << " % of it)\n";
             densityDeviation = 0;
             const bool ramping = setup.fluid.rampTime > 0 && t < setup.fluid.rampTime;
             const double tol = control.developedFlow.tolerance;
@@ -736,6 +772,8 @@ void runSpinUp(const Case& c, MPI_Comm comm, bool dryRun) {
             criterion.hasLast = counted;
             criterion.sumEnergy = criterion.sumTorque = 0;
             criterion.sumPaddle = criterion.sumWall = criterion.sumSurface = 0;
+            criterion.sumInput = criterion.sumSolidTerm = criterion.sumViscous = criterion.sumStress = 0;
+            criterion.startEnergy = liquidEnergy(ends);
             criterion.energySamples = criterion.torqueSamples = 0;
             criterion.startMomentum = momentum;
             criterion.startTime = t;

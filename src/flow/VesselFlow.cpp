@@ -57,15 +57,25 @@ public:
         field_ = lbm::FlowField<T>(local_.n);
     }
 
-    void step(double angle, double omega, bool measureTorque) override {
+    void step(double angle, double omega, bool measureTorque, bool measureDissipation) override {
         paddle_.place(angle, fraction_, flags_);
         const lbm::SolidField solid = solidField(omega * setup_.units.dt);
         const int z0 = params_.zFirst, z1 = params_.zEnd;
         lbm::SolidLoad paddle, wall;
+        measureTorque = measureTorque || measureDissipation;
+        if (measureDissipation) {
+            const double watt = torqueUnit() / setup_.units.dt; // (N·m per lattice unit) per step
+            const lbm::Dissipation d = lbm::viscousDissipation(field_, solid, params_);
+            power_.viscous = d.fromStrain * watt;
+            power_.viscousFromStress = d.fromStress * watt;
+        }
         if (measureTorque) {
             paddle = lbm::psmLoad(field_, paddle_.cells(), solid, params_, axis_[0], axis_[1]);
             wall = lbm::psmLoad(field_, wallPartial_, solid, params_, axis_[0], axis_[1]);
             torque_ = paddle.torqueZ * torqueUnit();
+            const double watt = torqueUnit() / setup_.units.dt;
+            power_.input = paddle.work * watt;
+            power_.solidTerm = (paddle.dissipation + wall.dissipation) * watt;
         }
         kernel_(field_, params_, solid);
         halo_.exchange(field_);
@@ -92,6 +102,11 @@ public:
         double in[3] = {liquid_.paddle, liquid_.wall, liquid_.surface}, out[3];
         MPI_Allreduce(in, out, 3, MPI_DOUBLE, MPI_SUM, comm_);
         return {out[0], out[1], out[2]};
+    }
+    LiquidPower liquidPower() const override {
+        double in[4] = {power_.input, power_.solidTerm, power_.viscous, power_.viscousFromStress}, out[4];
+        MPI_Allreduce(in, out, 4, MPI_DOUBLE, MPI_SUM, comm_);
+        return {out[0], out[1], out[2], out[3]};
     }
     double liquidAngularMomentum() const override {
         const double mine = lbm::liquidAngularMomentum(field_, solidField(0.0), axis_[0], axis_[1], params_.zFirst,
@@ -440,6 +455,7 @@ private:
     std::array<double, 2> axis_{0, 0};
     double torque_ = 0; // this rank's, N·m, of the last step that measured it
     LiquidTorques liquid_; // this rank's, the same step
+    LiquidPower power_;    // this rank's, the last step that measured the dissipation
     int surfaceLocal_ = 0; // the surface layer in this rank's layers (maybe outside them)
     std::vector<std::size_t> wallPartial_, wallCovered_, surfaceCovered_; // classifyWalls()
 };

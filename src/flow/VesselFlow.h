@@ -41,6 +41,14 @@ struct LiquidTorques {
     double paddle = 0, wall = 0, surface = 0;
 };
 
+// The liquid's kinetic-energy books of one step (W): the power the paddle puts in (its torque
+// times ω, as the solid term exchanges it), what the solid terms of paddle and wall dissipate,
+// and the viscous and eddy dissipation 2ρν S:S (lbm::viscousDissipation, both ways).
+struct LiquidPower {
+    double input = 0, solidTerm = 0;
+    double viscous = 0, viscousFromStress = 0; // by the strain of the velocities; by Π^neq
+};
+
 // Volume means over the liquid (cells weighted by 1 − ε).
 struct FlowMeans {
     double kineticEnergy = 0; // ½|U|², m²/s²
@@ -64,7 +72,8 @@ public:
     // the fluid (lbm/MomentumExchange.h) is summed first, from the populations it reads and the
     // paddle where it is now placed (the blade's leading cells carry most of it: measured after
     // the step, with the old placement, it came out 6× lower).
-    virtual void step(double angle, double omega, bool measureTorque = false) = 0;
+    // measureDissipation: also the energy books (liquidPower; a pass over every cell).
+    virtual void step(double angle, double omega, bool measureTorque = false, bool measureDissipation = false) = 0;
     // The paddle's solid at `angle` without a step (step() places it itself).
     virtual void placePaddle(double angle) = 0;
     virtual long long steps() const = 0;
@@ -77,6 +86,8 @@ public:
     // (N·m, +z, on the liquid; lbm::linkTorque). Their sum is the step's change of the liquid's
     // angular momentum, exactly (tests/lbm MomentumBudget).
     virtual LiquidTorques liquidTorques() const = 0;
+    // The energy books of the last step that measured the dissipation, summed over the ranks.
+    virtual LiquidPower liquidPower() const = 0;
     // The liquid's angular momentum about the shaft now (kg m²/s; cells with ε < 1).
     virtual double liquidAngularMomentum() const = 0;
     virtual FlowMeans means() const = 0;

@@ -6,6 +6,8 @@
 // uses (StreamCollide.h), so the sum is the exchange that step makes.
 #include "StreamCollide.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -21,6 +23,10 @@ struct SolidLoad {
     // The part of torqueZ from partly covered cells (ε < 1): those hold liquid themselves. A
     // wholly covered cell's share reaches the liquid only through its links (linkTorque).
     double torqueZPartial = 0;
+    // Power (lattice units, mass · cell² / step³): what the solid's motion puts into the liquid,
+    // Σ F_liquid · u_s (the paddle's T ω), and what the solid term dissipates, Σ F_liquid · (u_s − u)
+    // with u the cell's velocity (the rest changes the liquid's kinetic energy).
+    double work = 0, dissipation = 0;
 };
 
 // Cells are indices of the field's box; only the layers the kernel updates count (p.zFirst,
@@ -33,11 +39,12 @@ SolidLoad psmLoad(const FlowField<T>& f, const std::vector<std::size_t>& cells, 
     const auto n = f.size();
     const std::size_t nx = std::size_t(n[0]), nxy = nx * std::size_t(n[1]);
     const int zFirst = p.zFirst, zEnd = p.zEnd < 0 ? n[2] : p.zEnd;
-    double fx = 0, fy = 0, fz = 0, tz = 0, tzPartial = 0;
+    double fx = 0, fy = 0, fz = 0, tz = 0, tzPartial = 0, work = 0, loss = 0;
     const T tauMinusHalf = T(1) / T(p.omega) - T(0.5); // as the kernel's StepConstants
     const bool localTau = solid.weighting == SolidWeighting::localTau && p.smagorinsky > 0;
     const double tau0 = 1.0 / p.omega, lesFactor = 18.0 * std::sqrt(2.0) * p.smagorinsky * p.smagorinsky;
-#pragma omp parallel for reduction(+ : fx, fy, fz, tz, tzPartial) schedule(static) if (cells.size() >= minCellsPerThread)
+#pragma omp parallel for reduction(+ : fx, fy, fz, tz, tzPartial, work, loss) schedule(static) \
+    if (cells.size() >= minCellsPerThread)
     for (std::size_t k = 0; k < cells.size(); ++k) {
         const std::size_t c = cells[k];
         const int x = int(c % nx), y = int((c / nx) % std::size_t(n[1])), z = int(c / nxy);
@@ -75,6 +82,9 @@ SolidLoad psmLoad(const FlowField<T>& f, const std::vector<std::size_t>& cells, 
         const double t = (x + 0.5 - axisX) * Fy - (y + 0.5 - axisY) * Fx;
         tz += t;
         if (solid.fraction[c] < 1.0f) tzPartial += t;
+        // On the liquid the force is −F.
+        work -= Fx * us[0] + Fy * us[1] + Fz * us[2];
+        loss -= Fx * (us[0] - u[0]) + Fy * (us[1] - u[1]) + Fz * (us[2] - u[2]);
     }
     SolidLoad load;
     load.force[0] = fx;
@@ -82,6 +92,8 @@ SolidLoad psmLoad(const FlowField<T>& f, const std::vector<std::size_t>& cells, 
     load.force[2] = fz;
     load.torqueZ = tz;
     load.torqueZPartial = tzPartial;
+    load.work = work;
+    load.dissipation = loss;
     return load;
 }
 
@@ -123,6 +135,85 @@ double linkTorque(const FlowField<T>& f, const std::vector<std::size_t>& covered
         }
     }
     return tz;
+}
+
+// The viscous and eddy dissipation in the liquid (lattice units, mass · cell² / step³), two
+// ways: per cell the share 1 − ε of 2ρν S:S, ν = c_s²(τ − ½) at the cell's τ (with LES its own,
+// from Π^neq as the kernel's), and S either from the non-equilibrium stress, S = −Π^neq/(2ρ c_s² τ)
+// — exact in the hydrodynamic limit, but as τ → ½ Π^neq carries the non-hydrodynamic modes the
+// collision flips each step — or from central differences of the cells' velocities (one-sided
+// at the layers [p.zFirst, p.zEnd)'s ends). From the populations the next collision reads.
+struct Dissipation {
+    double fromStress = 0, fromStrain = 0;
+};
+template <class T>
+Dissipation viscousDissipation(const FlowField<T>& f, const SolidField& solid, const KernelParameters& p) {
+    using L = D3Q19;
+    const auto n = f.size();
+    const int nx = n[0], ny = n[1], zFirst = p.zFirst, zEnd = p.zEnd < 0 ? n[2] : p.zEnd;
+    const double tau0 = 1.0 / p.omega, lesFactor = 18.0 * std::sqrt(2.0) * p.smagorinsky * p.smagorinsky;
+    const std::size_t layer = std::size_t(nx) * std::size_t(ny);
+    // Velocities of three layers at a time (z − 1, z, z + 1), 3 per cell.
+    std::vector<double> u[3];
+    const auto velocities = [&](int z, std::vector<double>& v) {
+        v.resize(3 * layer);
+#pragma omp parallel for schedule(static) if (layer >= minCellsPerThread)
+        for (int y = 0; y < ny; ++y) {
+            const auto row = f.arrivingRow(y, z);
+            for (int x = 0; x < nx; ++x) {
+                double rho, j[3];
+                row.moments(x, rho, j);
+                for (int a = 0; a < 3; ++a) v[3 * (std::size_t(x) + std::size_t(nx) * y) + a] = j[a] / rho;
+            }
+        }
+    };
+    Dissipation d;
+    if (zEnd <= zFirst) return d;
+    velocities(zFirst, u[1]);
+    for (int z = zFirst; z < zEnd; ++z) {
+        if (z + 1 < zEnd) velocities(z + 1, u[2]);
+        const std::vector<double>& below = z > zFirst ? u[0] : u[1];
+        const std::vector<double>& above = z + 1 < zEnd ? u[2] : u[1];
+        const double hz = (z > zFirst ? 1.0 : 0.0) + (z + 1 < zEnd ? 1.0 : 0.0);
+        double stress = 0, strain = 0;
+#pragma omp parallel for reduction(+ : stress, strain) schedule(static) if (layer >= minCellsPerThread)
+        for (int y = 0; y < ny; ++y) {
+            const auto row = f.arrivingRow(y, z);
+            for (int x = 0; x < nx; ++x) {
+                const double liquid = 1.0 - double(solid.fraction[f.index(x, y, z)]);
+                if (liquid <= 0) continue;
+                Cell<double> c;
+                for (int i = 0; i < L::q; ++i) c.f[i] = double(row(i, x));
+                c.moments();
+                c.equilibria();
+                c.stress();
+                const double tau = p.smagorinsky > 0 ? c.smagorinskyTau(tau0, lesFactor) : tau0;
+                const double pipi = c.pi[0] * c.pi[0] + c.pi[1] * c.pi[1] + c.pi[2] * c.pi[2] +
+                                    2 * (c.pi[3] * c.pi[3] + c.pi[4] * c.pi[4] + c.pi[5] * c.pi[5]);
+                stress += liquid * 1.5 * (tau - 0.5) * pipi / (c.rho * tau * tau);
+                // ∂u_a/∂x_b by central differences (the box's x, y edges lie in the walls).
+                const std::size_t at = std::size_t(x) + std::size_t(nx) * y;
+                const auto cell = [&](const std::vector<double>& v, int xx, int yy) {
+                    return v.data() + 3 * (std::size_t(std::clamp(xx, 0, nx - 1)) + std::size_t(nx) * std::clamp(yy, 0, ny - 1));
+                };
+                double g[3][3];
+                for (int a = 0; a < 3; ++a) {
+                    g[a][0] = 0.5 * (cell(u[1], x + 1, y)[a] - cell(u[1], x - 1, y)[a]);
+                    g[a][1] = 0.5 * (cell(u[1], x, y + 1)[a] - cell(u[1], x, y - 1)[a]);
+                    g[a][2] = hz > 0 ? (above[3 * at + a] - below[3 * at + a]) / hz : 0.0;
+                }
+                double ss = 0;
+                for (int a = 0; a < 3; ++a)
+                    for (int b = 0; b < 3; ++b) ss += 0.25 * (g[a][b] + g[b][a]) * (g[a][b] + g[b][a]);
+                strain += liquid * 2.0 * c.rho * (tau - 0.5) / 3.0 * ss;
+            }
+        }
+        d.fromStress += stress;
+        d.fromStrain += strain;
+        std::swap(u[0], u[1]);
+        std::swap(u[1], u[2]);
+    }
+    return d;
 }
 
 // The liquid's angular momentum about the z axis, Σ over liquid cells of (x × Σ_i c_i f_i)_z,
