@@ -44,4 +44,9 @@ awk -F, 'NR > 1 && $1 <= 2 {
     printf "revolution %d: the liquid'"'"'s books %.4g N m against the shaft'"'"'s %.4g (%+.2f %%)\n", $1, $16, $4, 100 * $17
     if ($17 > 0.02 || $17 < -0.02) bad = 1
 } END { exit bad }' $dev || fail "the liquid's books are more than 2 % off the shaft's torque"
+# The energy books in revolution 1 (the flow still near the blade): the paddle's power T w
+# against the dissipation (solid terms; 2 rho nu S:S from the velocities) and dE/dt, measured
+# -0.6 %, bound 3 %. (Later revolutions come out 14-16 % short at 2 mm: docs/validation.md.)
+awk -F, '$1 == 1 { printf "revolution 1: dissipated and stored %.2f %% of the paddle'"'"'s power\n", 100 * (1 + $22)
+    exit !($22 < 0.03 && $22 > -0.03) }' $dev || fail "revolution 1's energy books are more than 3 % off the paddle's power"
 echo "2 mm flow: torque, kinetic energy, sampling zone and the liquid's books as the reference"
