@@ -13,3 +13,7 @@ target_link_libraries(lbmStability PRIVATE tabletsim::flow tabletsim::lbm)
 # The stream–collide kernel alone, one thread, even and odd steps apart (A/B work on the kernel).
 add_executable(kernelProfile kernelProfile.cpp)
 target_link_libraries(kernelProfile PRIVATE tabletsim::lbm)
+
+# The moving PSM solid's drag against plate thickness in cells (issue 12; docs/validation.md).
+add_executable(plateDrag plateDrag.cpp)
+target_link_libraries(plateDrag PRIVATE tabletsim::lbm)
