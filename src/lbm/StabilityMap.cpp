@@ -29,6 +29,7 @@ StabilityMap readStabilityMap(const Dict& d) {
     m.plain = readRows(d.sub("minTauMinusHalf"), m.mach.size());
     const Dict les = d.sub("withSmagorinsky");
     m.lesSmagorinsky = les.number("smagorinskyConstant", Range::positive());
+    m.lesSource = les.text("source");
     m.les = readRows(les.sub("minTauMinusHalf"), m.mach.size());
     return m;
 }
@@ -57,13 +58,14 @@ StabilityVerdict judgeStability(const StabilityMap& map, const FluidSettings& f,
     v.message = "collision " + f.collision +
                 (f.les ? " with Smagorinsky " + sci(f.smagorinskyConstant) : " without LES") +
                 " at tau - 1/2 = " + sci(tauMinusHalf) + " and Ma = " + sci(mach) +
-                " is outside the measured stable region (needs tau - 1/2 >= " + sci(v.limit) + "; " + map.source +
-                "). Change system/fluid.yaml: ";
+                " is outside the measured stable region (needs tau - 1/2 >= " + sci(v.limit) + "; " +
+                (les ? map.lesSource : map.source) + "). Change system/fluid.yaml: ";
     std::vector<std::string> fixes;
     if (!alternatives.empty()) fixes.push_back("collision.type: " + alternatives);
     if (!les && lesHelps)
         fixes.push_back("les: {type: smagorinsky, smagorinskyConstant: " + sci(map.lesSmagorinsky) + " or more}");
-    fixes.push_back("or a finer resolution.dx or a higher latticeTipVelocity (both raise tau - 1/2)");
+    fixes.push_back(std::string(fixes.empty() ? "" : "or ") +
+                    "a finer resolution.dx or a higher latticeTipVelocity (both raise tau - 1/2)");
     for (std::size_t i = 0; i < fixes.size(); ++i) v.message += (i ? ", " : "") + fixes[i];
     return v;
 }

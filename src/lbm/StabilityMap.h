@@ -12,11 +12,12 @@
 namespace tabletsim::lbm {
 
 struct StabilityMap {
-    std::string source;                               // how it was measured
+    std::string source;                               // how the rows without LES were measured
     std::vector<double> mach;                         // measured Mach numbers, ascending
     std::map<std::string, std::vector<double>> plain; // operator → smallest stable τ₀ − ½ per Mach
     double lesSmagorinsky = 0;                        // C_s the LES rows were measured with
     std::map<std::string, std::vector<double>> les;   // with Smagorinsky ≥ lesSmagorinsky
+    std::string lesSource;                            // the runs that back the LES rows
 };
 
 StabilityMap readStabilityMap(const Dict& map);
