@@ -38,7 +38,7 @@ FluidSettings readFluidSettings(const Dict& d) {
     const std::vector<std::string> weightings(solidWeightingNames.begin(), solidWeightingNames.end());
     const std::string weighting = psm.word("weighting", weightings);
     s.solidWeighting = SolidWeighting(std::find(weightings.begin(), weightings.end(), weighting) - weightings.begin());
-    s.coveredRelaxation = psm.number("coveredRelaxation", Range{0.0, 1.0, true, true});
+    s.coveredRelaxation = psm.number("coveredRelaxation", Range::fraction());
     return s;
 }
 
