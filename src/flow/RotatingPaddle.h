@@ -4,7 +4,7 @@
 // step only where turning changes them.
 //
 // The shaft is a cylinder on the axis: turning does not change its ε, so it is voxelised
-// once. The blade's ε is recomputed each step in its swept annulus (a cylinder of the blade's
+// once, up to the liquid surface (above it no liquid touches it). The blade's ε is recomputed each step in its swept annulus (a cylinder of the blade's
 // reach over its height, plus a cell): each cell's ε is the solid fraction of a cell-sized cube
 // at the cell centre turned back into the paddle's frame, looked up by trilinear interpolation
 // in a table made once from the STL on a grid four times finer than the lattice. (The cube
