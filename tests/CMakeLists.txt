@@ -9,7 +9,9 @@ function(tabletsim_test name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   target_compile_definitions(${name} PRIVATE TABLETSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                              TABLETSIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS unit)
+  set_property(GLOBAL APPEND PROPERTY TABLETSIM_UNIT_TESTS ${name})
 endfunction()
 
 add_subdirectory(core)
@@ -20,3 +22,8 @@ add_subdirectory(cases)
 add_subdirectory(lbm)
 add_subdirectory(flow)
 add_subdirectory(analysis)
+
+# The GoogleTest executables alone (ctest -L unit runs them): what tests/sanitize.sh builds.
+get_property(_unit_tests GLOBAL PROPERTY TABLETSIM_UNIT_TESTS)
+add_custom_target(unitTests)
+add_dependencies(unitTests ${_unit_tests})

@@ -16,5 +16,5 @@ if(MPIEXEC_EXECUTABLE)
   # Containers and CI often run as root, and may have fewer cores than ranks.
   set_tests_properties(ioMpiTests.twoRanks PROPERTIES
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
-    PROCESSORS 2)
+    PROCESSORS 2 LABELS unit)
 endif()

@@ -2,6 +2,7 @@
 // with 2 ranks (tests/io/CMakeLists.txt).
 #include "io/VtkWriters.h"
 
+#include "MpiEnvironment.h"
 #include "TestSupport.h"
 
 #include <vtkCellData.h>
@@ -15,14 +16,6 @@
 using namespace tabletsim::io;
 
 namespace {
-
-// MPI_Init before the first test and MPI_Finalize after the last, with gtest_main's main.
-class MpiEnvironment : public ::testing::Environment {
-public:
-    void SetUp() override { MPI_Init(nullptr, nullptr); }
-    void TearDown() override { MPI_Finalize(); }
-};
-[[maybe_unused]] auto* const mpiEnvironment = ::testing::AddGlobalTestEnvironment(new MpiEnvironment);
 
 double solidFraction(int i, int j, int k) {
     return 0.001 * i + 0.01 * j + 0.1 * k;
