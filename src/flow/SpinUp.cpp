@@ -167,7 +167,8 @@ struct Criterion {
         sumViscous = number("sumViscousDissipation");
         sumStress = number("sumStressDissipation");
         startEnergy = number("startKineticEnergy");
-        hasStart = bool(n["startAngularMomentum"]);
+        // (A folder without both starts the books afresh where the run starts.)
+        hasStart = n["startAngularMomentum"] && n["startKineticEnergy"];
         startMomentum = number("startAngularMomentum");
         startTime = number("startTime");
         hasLast = bool(n["lastKineticEnergy"]);
