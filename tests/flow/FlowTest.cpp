@@ -192,7 +192,8 @@ TEST(Slabs, SplitCoversEveryLayerOnceAndRefusesTooThinSlabs) {
 // Mass in the vessel while the paddle turns (PSM walls, free-slip surface, deep wall cells
 // skipped): the layers below the surface keep it to round-off — each collision, the solid term
 // included, keeps its cell's mass, the free-slip pass sends down what came up. Measured over
-// 50–600 steps at 4 mm: fp64 0 (to the last bit), fp32 ≤ 1.5e-12. Bounds 1e-12 and 1e-10; the
+// 50–600 steps at 4 mm: fp64 0 (to the last bit), fp32 ≤ 1.5e-12. Bounds 1e-12 and 1e-11 (dropping
+// the free-slip pass: 1.3e-9); the
 // arriving populations of the same layers (the mass counted before) moved by 4e-10–2e-9, those
 // bounced back by the never-updated layer under the bowl being on their way.
 TEST(VesselFlow, MassWithThePaddleTurning) {
@@ -214,7 +215,7 @@ TEST(VesselFlow, MassWithThePaddleTurning) {
                     angle / (2 * std::numbers::pi), fp64 ? "fp64" : "fp32", drift, m.kineticEnergy);
         EXPECT_TRUE(std::isfinite(drift));
         EXPECT_GT(m.kineticEnergy, 0.0);
-        EXPECT_LT(std::abs(drift), fp64 ? 1e-12 : 1e-10);
+        EXPECT_LT(std::abs(drift), fp64 ? 1e-12 : 1e-11);
     }
 }
 

@@ -5,7 +5,7 @@
 # zone's mean u_theta over it 7.18e-5 m/s (the flow has barely reached it), and the liquid's
 # books (dL/dt − wall − surface layer) within 2 % of the shaft's torque in both revolutions
 # (measured −0.73 % and −0.63 %). The run is deterministic up to the machine's rounding, so the
-# bounds (torque and energy 2 %, u_theta 10 %) sit below the effects they must catch: the shaft
+# bounds (torque and energy 2 %, u_theta 5 %: it is small, so more sensitive to rounding) sit below the effects they must catch: the shaft
 # turning in the solid layer above the surface added 12.6 % to the torque; a paddle at rest
 # moves nothing. Usage: vessel2mm.sh SOURCE_DIR BIN_DIR
 . "$(dirname "$0")/../cases/copyTutorial.sh" "$1" "$2" quickstart vessel2mm
@@ -39,7 +39,7 @@ within "revolution 2: shaft torque [N m]" "$(echo "$row2" | cut -d, -f4)" 1.9800
 within "revolution 2: kinetic energy" "$(echo "$row2" | cut -d, -f3)" 5.7055e-4 0.02
 t1=$(awk -F, '$1 == 1 { print $2 }' $dev) t2=$(echo "$row2" | cut -d, -f2)
 within "revolution 2: sampling zone u_theta" \
-    "$(awk -F, -v a="$t1" -v b="$t2" 'NR > 1 && $1 > a && $1 <= b { s += $3; n++ } END { print s / n }' $zone)" 7.18e-5 0.10
+    "$(awk -F, -v a="$t1" -v b="$t2" 'NR > 1 && $1 > a && $1 <= b { s += $3; n++ } END { print s / n }' $zone)" 7.18e-5 0.05
 awk -F, 'NR > 1 && $1 <= 2 {
     printf "revolution %d: the liquid'"'"'s books %.4g N m against the shaft'"'"'s %.4g (%+.2f %%)\n", $1, $16, $4, 100 * $17
     if ($17 > 0.02 || $17 < -0.02) bad = 1

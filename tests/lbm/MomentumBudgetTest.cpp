@@ -161,9 +161,9 @@ Worst run(const char* collision, bool les, double tau, bool skipDeepWall, SolidW
 
 } // namespace
 
-// Measured (fp64): the exchange to ≤ 1e-14 of the largest cell's, the identity to ≤ 1e-11 of the
-// bar's torque; fp32 8e-6 and 5e-5. Bounds: 1e-9 (fp64), 1e-3 (fp32) — a wrong weight or rule
-// in either (B = ε, the covered rule dropped) moves single cells by far more.
+// Measured over the six scenes (fp64): the exchange to ≤ 3.1e-14 of the largest cell's, the books
+// to ≤ 1.3e-11 of the bar's torque; fp32 ≤ 1.1e-5 and ≤ 4.3e-5. Bounds: 1e-12 and 1e-10 (fp64),
+// 1e-4 and 2e-4 (fp32), a few times the largest measured; B = ε in the kernel alone gives 2–7.6.
 TEST(MomentumBudget, ExchangeIsTheCollisionsMomentumChangeAndTheLiquidsBooksClose) {
     using W = SolidWeighting;
     struct Case {
@@ -185,9 +185,9 @@ TEST(MomentumBudget, ExchangeIsTheCollisionsMomentumChangeAndTheLiquidsBooksClos
                     solidWeightingNames[std::size_t(k.weighting)].data(), k.covered, d.exchange, f.exchange, d.identity,
                     f.identity, d.barTorque);
         EXPECT_GT(std::abs(d.barTorque), 0.0);
-        EXPECT_LT(d.exchange, 1e-9) << k.collision;
-        EXPECT_LT(d.identity, 1e-9) << k.collision;
-        EXPECT_LT(f.exchange, 1e-3) << k.collision;
-        EXPECT_LT(f.identity, 1e-3) << k.collision;
+        EXPECT_LT(d.exchange, 1e-12) << k.collision;
+        EXPECT_LT(d.identity, 1e-10) << k.collision;
+        EXPECT_LT(f.exchange, 1e-4) << k.collision;
+        EXPECT_LT(f.identity, 2e-4) << k.collision;
     }
 }
