@@ -9,6 +9,7 @@
 //   plateDrag [-thickness LIST] [-variants default|all] [-precision fp32|fp64]
 #include "lbm/Kernels.h"
 #include "lbm/MomentumExchange.h"
+#include "lbm/MovingSolid.h"
 
 #include <algorithm>
 #include <chrono>
@@ -47,12 +48,7 @@ Result run(int t, SolidWeighting weighting, double covered) {
     p.omega = 1.0 / (0.5 + tauMinusHalf);
     p.smagorinsky = smagorinsky;
     const auto kernel = selectKernel<T>({"trt", true, true, false});
-    SolidField solid;
-    solid.fraction = eps.data();
-    solid.velocity[0] = ux.data();
-    solid.velocity[1] = uy.data();
-    solid.velocity[2] = uz.data();
-    solid.flags = flags.data();
+    SolidField solid = movingSolid(eps, ux, uy, uz, flags);
     solid.weighting = weighting;
     solid.coveredRelaxation = covered;
     const double y0 = 0.5 * (ny - height), x0 = 2.0 * t; // the plate's lower edge, its back at the start
@@ -73,6 +69,7 @@ Result run(int t, SolidWeighting weighting, double covered) {
             }
         }
         flags = markSolidInterior(eps, {nx, ny, 1});
+        solid.flags = flags.data(); // (a new array each step)
         if (step >= first) {
             sum += psmLoad(field, plate, solid, p, 0.0, 0.0).force[0];
             ++samples;

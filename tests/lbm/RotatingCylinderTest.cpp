@@ -4,6 +4,7 @@
 // (what spinUpFlow's paddle torque rests on).
 #include "LbmTestSupport.h"
 #include "lbm/MomentumExchange.h"
+#include "lbm/MovingSolid.h"
 
 #include <gtest/gtest.h>
 
@@ -22,18 +23,6 @@ double insideCircle(int x, int y, double cx, double cy, double R) {
     for (int a = 0; a < 16; ++a)
         for (int b = 0; b < 16; ++b) in += std::hypot(x + (a + 0.5) / 16 - cx, y + (b + 0.5) / 16 - cy) < R;
     return in / 256.0;
-}
-
-// A solid moving with the velocity stored per cell (flags from markSolidInterior).
-SolidField movingSolid(const std::vector<float>& eps, const std::vector<float>& ux, const std::vector<float>& uy,
-                       const std::vector<float>& uz, const std::vector<std::uint8_t>& flags) {
-    SolidField solid;
-    solid.fraction = eps.data();
-    solid.velocity[0] = ux.data();
-    solid.velocity[1] = uy.data();
-    solid.velocity[2] = uz.data();
-    solid.flags = flags.data();
-    return solid;
 }
 
 } // namespace
