@@ -14,7 +14,8 @@ spinUp:
                          # 95 % confidence (the trend lost in the scatter)
     samplesPerRevolution: 36   # kinetic energy samples (and torque.csv rows); the torque is summed once per degree
     minimumRevolutions: 3
-dissolution:
+dissolution:             # dissolveTablet, on the release clock (t = 0 when the particles go in)
   endTime: 1800          # s
   writeInterval: 60      # s
+  sampleInterval: 0.1    # s between rows of postProcessing/particles
 functions: {}            # named function objects: probes, samplingZone, profiles, torque

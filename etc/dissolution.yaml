@@ -19,3 +19,20 @@ coupling:                     # particles in the flow (docs/validation.md, "Part
   drag: beetstra              # the unresolved closure: beetstra (Beetstra et al. 2007, solid fractions to 0.6)
   kernelHalfWidth: 1.5        # cells: where an unresolved particle reads the liquid and pushes it (at least 1)
   demSubSteps: 2              # DEM steps per coupling step, at least 2 (the impulse then arrives within the step)
+particles:                    # what dissolveTablet puts into the developed flow at release (t = 0)
+  source: heap                # heap: equal spheres settled on the vessel bottom (the seed's coning study)
+  heap:
+    count: 1000
+    radius: 0.5e-3            # m (seed Table 2.1)
+    density: 1100             # kg/m³
+    spreadRadius: 8.0e-3      # m: inserted in a cylinder of this radius on the axis, above the bowl
+    seed: 1                   # packing seed: another one, another heap
+    settledVelocity: 2.0e-3   # m/s: settled without flow until every particle is slower
+    settleTime: 1.0           # s of DEM time at most
+contact:                      # the coupled stage's Hertz contacts (seed Table 2.1)
+  youngsModulus: 6.13e6       # Pa
+  poissonsRatio: 0.225
+  restitution: 0.8
+  friction: 0.2
+  rollingFriction: 0.02
+  stepsPerContact: 10         # DEM steps per contact time (the shorter of Rayleigh and Hertz impact at the tip speed)

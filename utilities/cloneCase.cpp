@@ -308,7 +308,7 @@ Plan plan(const fs::path& source, KeepTimes keep) {
             if (copy) times.emplace_back(*t, n);
         } else if (dir && n == "compaction") {
             copy = keep != KeepTimes::none;
-        } else if ((dir && (n == "postProcessing" || n == "VTK")) || (!dir && n.ends_with(".pvd"))) {
+        } else if ((dir && (n == "postProcessing" || n == "VTK" || n == "liggghts")) || (!dir && n.ends_with(".pvd"))) {
             copy = keep == KeepTimes::all; // a .pvd lists every time folder
         }
         if (copy)
@@ -338,14 +338,14 @@ int main(int argc, char** argv) {
         .name = "cloneCase",
         .description =
             "Copies the case SRC to the new directory DST, as OpenFOAM's foamCloneCase: system/, constant/, Allrun,\n"
-            "Allclean and every other input; not the time folders, *.tmp, postProcessing/, compaction/, VTK/,\n"
+            "Allclean and every other input; not the time folders, *.tmp, postProcessing/, compaction/, VTK/, liggghts/,\n"
             "*.pvd or log.* (so the clone's Allrun runs every step). Each override file.key.path=value sets a key of\n"
             "system/<file>.yaml, e.g. fluid.resolution.dx=5e-4, control.spinUp.endTime=10,\n"
             "dem.particleTypes.0.massFraction=0.5 (list entries by index); the value is YAML: 0.002, true, bgk,\n"
             "[1, 2], {type: trt}. A key must be in the case's dictionary or in $TABLETSIM_DIR/etc/<file>.yaml; a\n"
             "case without system/<file>.yaml gets one. Every override is checked before anything is written; DST\n"
             "must not exist and appears only when complete. Comments of a rewritten dictionary are not kept.",
-        .options = {{"keepTimes", "", "also copy every time folder, compaction/, postProcessing/, VTK/ and *.pvd"},
+        .options = {{"keepTimes", "", "also copy every time folder, compaction/, postProcessing/, VTK/, liggghts/ and *.pvd"},
                     {"latestTime", "", "also copy the latest complete time folder and compaction/"}},
         .positional = "SRC DST [file.key.path=value ...]",
         .banner = false};

@@ -7,3 +7,6 @@ target_link_libraries(spinUpFlow PRIVATE tabletsim::flow tabletsim::core)
 
 add_executable(strengthTest strengthTest.cpp)
 target_link_libraries(strengthTest PRIVATE tabletsim::dem tabletsim::core)
+
+add_executable(dissolveTablet dissolveTablet.cpp)
+target_link_libraries(dissolveTablet PRIVATE tabletsim::dissolution tabletsim::core)

@@ -7,6 +7,7 @@
 #include <mpi.h>
 
 #include <cctype>
+#include <cstdio>
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
@@ -125,6 +126,9 @@ void Application::printUsage() const {
 }
 
 int runApplication(int argc, char** argv, const ApplicationSpec& spec, const std::function<void(Application&)>& body) {
+    // Line-buffered before any output: LIGGGHTS' errors print and then MPI_Abort without a
+    // flush, so a block-buffered log (stdout into log.<app>) would lose the message that says why.
+    std::setvbuf(stdout, nullptr, _IOLBF, BUFSIZ);
     std::unique_ptr<Application> app;
     try {
         app = std::make_unique<Application>(argc, argv, spec);

@@ -56,6 +56,7 @@ Control readControl(const Dict& d) {
     // A line through fewer than 5 means has too little scatter left to judge it by.
     c.developedFlow.window = static_cast<int>(developed.integer("window", Range::between(5, 1000)));
     c.dissolution = readStage(d.sub("dissolution"));
+    c.particleSampleInterval = d.sub("dissolution").number("sampleInterval", Range::positive());
     const Dict functions = d.sub("functions");
     for (const auto& name : functions.userKeys()) c.functions.push_back(readFunction(name, functions.sub(name)));
     return c;

@@ -47,6 +47,7 @@ struct Control {
     bool binaryVtk = true;
     StageControl spinUp, dissolution;
     DevelopedFlow developedFlow; // spinUp: developedFlow
+    double particleSampleInterval = 0; // dissolution: sampleInterval (s between postProcessing/particles rows)
     std::vector<FunctionObject> functions;
 };
 

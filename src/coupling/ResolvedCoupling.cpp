@@ -1,7 +1,6 @@
 #include "ResolvedCoupling.h"
 
 #include <cmath>
-#include <numbers>
 
 namespace tabletsim::coupling {
 
@@ -39,22 +38,13 @@ void ResolvedCoupling::step(dem::Liggghts& lig, const lbm::FlowField<T>& f, std:
     overlay_.remove(fraction, flags);
     forces_.resize(n);
     torques_.resize(n);
-    const double nan = std::nan("");
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t tag = std::size_t(particles_.tag[i]);
-        if (tag >= lastMotion_.size()) lastMotion_.resize(tag + 1, {nan, nan, nan, nan, nan, nan});
-        auto& last = lastMotion_[tag];
-        const double r = particles_.radius[i], V = 4.0 / 3.0 * std::numbers::pi * r * r * r;
-        const double inner = internalInertia_ && !std::isnan(last[0]) ? frame_.density * V / frame_.dt : 0.0;
+    for (std::size_t i = 0; i < n; ++i)
         for (int a = 0; a < 3; ++a) {
-            const double v = particles_.v[3 * i + a], w = particles_.omega[3 * i + a];
-            forces_[i][a] = loads[i].force[a] * frame_.force() + (inner > 0 ? inner * (v - last[a]) : 0.0);
-            torques_[i][a] = loads[i].torque[a] * frame_.torque() +
-                             (inner > 0 ? 0.4 * r * r * inner * (w - last[3 + a]) : 0.0);
-            last[a] = v;
-            last[3 + a] = w;
+            forces_[i][a] = loads[i].force[a] * frame_.force();
+            torques_[i][a] = loads[i].torque[a] * frame_.torque();
         }
-    }
+    if (internalInertia_)
+        inner_.correct(particles_, frame_.density, frame_.dt, forces_, torques_);
     loads_.set(particles_.tag, forces_, torques_);
     lig.run(demSteps);
 }

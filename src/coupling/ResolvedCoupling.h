@@ -5,6 +5,7 @@
 // LIGGGHTS (FluidLoads), which applies them on every DEM sub-step of the coupling step: the
 // impulse a particle receives over the step is what the fluid lost in it.
 #include "FluidLoads.h"
+#include "InnerInertia.h"
 #include "ParticleOverlay.h"
 #include "dem/Liggghts.h"
 #include "lbm/Kernels.h"
@@ -33,12 +34,7 @@ public:
     static std::vector<std::string> commands() { return FluidLoads::commands(); }
     void attach(dem::Liggghts& lig, const std::array<double, 3>& gravity);
 
-    // The liquid inside a PSM particle is carried with it (its cells relax to the solid's
-    // velocity), so the exchange also charges the particle for accelerating that liquid: as if
-    // its density were ρ_s + ρ_f. With this on (the default) that inertia is given back,
-    // F += ρ_f V Δv/Δt and T += ρ_f (2/5) r² V Δω/Δt with the particle's change over the last
-    // coupling step (the rigid-body form of Uhlmann 2005's correction). Measured on ten Cate's
-    // E4 (St 4): without it the sphere still accelerated at the floor, 6 % below the measured speed.
+    // The inner liquid's inertia given back (InnerInertia; on by default).
     void setInternalInertia(bool on) { internalInertia_ = on; }
 
     // One coupling step: the particles now (gathered on every rank) over the base solid in
@@ -63,7 +59,7 @@ private:
     dem::Particles particles_;
     std::vector<std::array<double, 3>> forces_, torques_;
     bool internalInertia_ = true;
-    std::vector<std::array<double, 6>> lastMotion_; // v, ω by tag at the previous step (NaN: none)
+    InnerInertia inner_;
 };
 
 } // namespace tabletsim::coupling

@@ -57,16 +57,6 @@ struct Sample {
     Phase phase = Phase::pour;
 };
 
-// The particle state a restart must reproduce exactly: tags, positions, velocities, radii.
-std::string particleHash(const Particles& p) {
-    io::Fnv1a64 h;
-    h.update(p.tag.data(), p.tag.size() * sizeof(std::int32_t));
-    h.update(p.x.data(), p.x.size() * sizeof(double));
-    h.update(p.v.data(), p.v.size() * sizeof(double));
-    h.update(p.radius.data(), p.radius.size() * sizeof(double));
-    return io::hex(h.value());
-}
-
 class CompactionRunner {
 public:
     CompactionRunner(const Case& c, MPI_Comm comm, const DemSettings& dem, const CompressionSettings& s,

@@ -8,6 +8,7 @@
 #include <update.h>
 
 #include "core/Error.h"
+#include "io/Checksum.h"
 
 #include <algorithm>
 #include <cmath>
@@ -139,6 +140,15 @@ long long Liggghts::countOutside(double radius) const {
     long long global = 0;
     MPI_Allreduce(&local, &global, 1, MPI_LONG_LONG, MPI_SUM, comm_);
     return global;
+}
+
+std::string particleHash(const Particles& p) {
+    io::Fnv1a64 h;
+    h.update(p.tag.data(), p.tag.size() * sizeof(std::int32_t));
+    h.update(p.x.data(), p.x.size() * sizeof(double));
+    h.update(p.v.data(), p.v.size() * sizeof(double));
+    h.update(p.radius.data(), p.radius.size() * sizeof(double));
+    return io::hex(h.value());
 }
 
 Particles Liggghts::gather() const {

@@ -26,6 +26,10 @@ struct Particles {
     std::size_t size() const { return radius.size(); }
 };
 
+// The particle state a restart must reproduce exactly (tags, positions, velocities, radii), as
+// 16 hex digits: written into time.yaml, compared after read_restart.
+std::string particleHash(const Particles& p);
+
 class Liggghts {
 public:
     // `logFile`: LIGGGHTS' log (thermo included). Screen output goes to stdout (our log) on

@@ -1,3 +1,4 @@
+# Dissolution settings and the coupled run (dissolveTablet): the flow, LIGGGHTS and the coupling together.
 tabletsim_library(dissolution
-  SOURCES DissolutionSettings.cpp
-  DEPENDS tabletsim::core)
+  SOURCES DissolutionSettings.cpp DissolveTablet.cpp
+  DEPENDS tabletsim::core tabletsim::flow tabletsim::coupling tabletsim::dem)

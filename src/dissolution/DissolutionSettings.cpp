@@ -24,6 +24,27 @@ DissolutionSettings readDissolutionSettings(const Dict& d) {
     s.kernelHalfWidth = c.number("kernelHalfWidth", Range::between(1, 8));
     // One DEM step a coupling step leaves half of each new force to the next step (FluidLoads).
     s.demSubSteps = c.integer("demSubSteps", Range::between(2, 100000));
+    const Dict particles = d.sub("particles");
+    particles.word("source", {"heap"});
+    const Dict heap = particles.sub("heap");
+    s.heap.count = heap.integer("count", Range::between(1, 1e6));
+    s.heap.radius = heap.number("radius", Range::between(1e-6, 5e-3));
+    s.heap.density = heap.number("density", Range::positive());
+    s.heap.spreadRadius = heap.number("spreadRadius", Range::positive());
+    if (s.heap.spreadRadius < 2 * s.heap.radius)
+        heap.fail("spreadRadius", "the insertion cylinder must be at least one particle diameter (" +
+                                      std::to_string(2 * s.heap.radius) + " m) wide");
+    s.heap.seed = heap.integer("seed", Range::between(1, 100000)); // distinct seeds: distinct heaps
+    s.heap.settledVelocity = heap.number("settledVelocity", Range::positive());
+    s.heap.settleTime = heap.number("settleTime", Range::positive());
+    const Dict contact = d.sub("contact");
+    s.contact.youngsModulus = contact.number("youngsModulus", Range::positive());
+    s.contact.poissonRatio = contact.number("poissonsRatio", Range::between(0, 0.5));
+    s.contact.restitution = contact.number("restitution", Range::between(0.05, 1));
+    s.contact.friction = contact.number("friction", Range::atLeast(0));
+    s.contact.rollingFriction = contact.number("rollingFriction", Range::atLeast(0));
+    // Fewer than 10 steps a contact loses energy to the integrator (dem::minStepsPerContact).
+    s.contact.stepsPerContact = contact.number("stepsPerContact", Range::between(10, 1000));
     return s;
 }
 

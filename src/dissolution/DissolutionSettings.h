@@ -7,6 +7,25 @@
 
 namespace tabletsim::dissolution {
 
+// particles: what dissolveTablet puts into the developed flow at release (t = 0). heap: equal
+// spheres inserted in a cylinder on the axis above the bowl, settled without flow (the seed's
+// coning study, §2.5.2).
+struct HeapSource {
+    long long count = 0;
+    double radius = 0, density = 0; // m, kg/m³
+    double spreadRadius = 0;        // m, of the insertion cylinder
+    long long seed = 0;
+    double settledVelocity = 0;     // m/s: settled when every particle is slower
+    double settleTime = 0;          // s of DEM time at most
+};
+
+// contact: the coupled stage's Hertz contacts between particles and with vessel and paddle
+// (the compaction's EEPA step would cost 20-40x the flow; docs/validation.md).
+struct CoupledContact {
+    double youngsModulus = 0, poissonRatio = 0, restitution = 0, friction = 0, rollingFriction = 0;
+    double stepsPerContact = 0; // DEM steps per Hertz contact time, at least
+};
+
 struct DissolutionSettings {
     double solubility = 0;              // kg/m³, C_s
     double diffusivity = 0;             // m²/s, D
@@ -22,6 +41,8 @@ struct DissolutionSettings {
     std::string drag;
     double kernelHalfWidth = 1.5;
     long long demSubSteps = 2;
+    HeapSource heap;
+    CoupledContact contact;
 };
 
 // The coupling mode of a particle `diameter` (m) across on cells of dx (m).

@@ -211,15 +211,6 @@ double stateNumber(const io::TimeInfo& info, const fs::path& folder, const char*
     return std::stod(info.extra[key].as<std::string>());
 }
 
-// The flow runs on z slabs, one per rank, as decompose.yaml says.
-void checkDecomposition(const Case& c, int ranks) {
-    const Dict decompose = c.dictionary("decompose");
-    const Decomposition decomposition = readDecomposition(decompose);
-    checkRanks(decomposition, ranks, decompose);
-    if (ranks > 1 && (decomposition.method != "slabs" || decomposition.direction != 2))
-        decompose.fail("method", "the flow splits the lattice into z slabs: use method: slabs, direction: z");
-}
-
 // Trilinear interpolation of cell-centred fields, clamped to the outermost cell centres.
 struct CellInterpolator {
     const io::ImageGrid& grid;
@@ -274,6 +265,14 @@ const io::TimeEntry& sourceFolder(const fs::path& sourceCase, const std::vector<
 constexpr double densityLimit = 0.2;
 
 } // namespace
+
+void checkDecomposition(const Case& c, int ranks) {
+    const Dict decompose = c.dictionary("decompose");
+    const Decomposition decomposition = readDecomposition(decompose);
+    checkRanks(decomposition, ranks, decompose);
+    if (ranks > 1 && (decomposition.method != "slabs" || decomposition.direction != 2))
+        decompose.fail("method", "the flow splits the lattice into z slabs: use method: slabs, direction: z");
+}
 
 void checkDensity(const FlowMeans& m, double t, long long step, const lbm::FluidSettings& fluid) {
     if (std::abs(m.extremeDensity - 1.0) <= densityLimit) return;
@@ -392,7 +391,7 @@ void mapFields(const Case& target, const fs::path& sourceCase, const std::string
 }
 
 fs::path writeFlowTime(const Case& c, const FlowSetup& setup, const VesselFlow& flow, io::PvdCollection& pvd,
-                       io::TimeInfo info, double angle, MPI_Comm comm) {
+                       io::TimeInfo info, double angle, MPI_Comm comm, const ExtraTimeFiles& extra) {
     int rank = 0, ranks = 1;
     MPI_Comm_rank(comm, &rank);
     MPI_Comm_size(comm, &ranks);
@@ -409,6 +408,7 @@ fs::path writeFlowTime(const Case& c, const FlowSetup& setup, const VesselFlow& 
     MPI_Bcast(folder.data(), length, MPI_CHAR, 0, comm);
     flow.writeState(folder);
     flow.writeFields(fs::path(folder) / "U.pvti");
+    const std::vector<std::string> extraState = extra ? extra(folder, info.extra) : std::vector<std::string>{};
     MPI_Barrier(comm);
     fs::path done;
     if (rank == 0) {
@@ -421,6 +421,7 @@ fs::path writeFlowTime(const Case& c, const FlowSetup& setup, const VesselFlow& 
             return soup;
         }());
         for (int r = 0; r < ranks; ++r) writer->addStateFile(stateFileName(r));
+        for (const auto& file : extraState) writer->addStateFile(file);
         info.dt = setup.units.dt;
         info.extra["paddleAngle"] = exactText(angle);
         info.extra["omega"] = exactText(paddleOmega(setup.fluid, info.time));

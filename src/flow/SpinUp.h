@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -44,12 +45,21 @@ void runSpinUp(const Case& c, MPI_Comm comm, bool dryRun);
 // are whole); t and step: when it was measured.
 void checkDensity(const FlowMeans& m, double t, long long step, const lbm::FluidSettings& fluid);
 
+// Refuses a rank count other than decompose.yaml's, or a split other than z slabs.
+void checkDecomposition(const Case& c, int ranks);
+
+// What another solver adds to a flow time folder (collective: every rank calls it with the
+// folder being written and time.yaml's extra entries, before time.yaml is written): returns the
+// state files it wrote. Rank 0's list and entries are used.
+using ExtraTimeFiles = std::function<std::vector<std::string>(const std::filesystem::path&, YAML::Node&)>;
+
 // Writes time folder info.time of case c (collective): every rank's restart state, U, p and ε
 // for ParaView, the paddle at `angle`; then time.yaml (info, with dt and the flow's own entries:
 // paddleAngle, omega, rpm, ranks, precision) and the two entries of spinUpFlow.pvd. Returns the
 // folder on rank 0 (empty elsewhere).
 std::filesystem::path writeFlowTime(const Case& c, const FlowSetup& setup, const VesselFlow& flow,
-                                    io::PvdCollection& pvd, io::TimeInfo info, double angle, MPI_Comm comm);
+                                    io::PvdCollection& pvd, io::TimeInfo info, double angle, MPI_Comm comm,
+                                    const ExtraTimeFiles& extra = {});
 
 // mapFields: starts case `target` from the velocity and pressure of a spinUpFlow time folder of
 // another case (`sourceTime`: a time name, or latestTime), interpolated trilinearly onto the

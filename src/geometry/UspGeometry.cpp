@@ -156,15 +156,6 @@ TriangleMesh blade(const UspDimensions& d) {
     return mesh;
 }
 
-TriangleMesh rotated(TriangleMesh mesh, double angle) {
-    const double c = std::cos(angle), s = std::sin(angle);
-    for (Triangle& t : mesh.triangles) {
-        for (Vec3& p : t.v) p = {c * p.x - s * p.y, s * p.x + c * p.y, p.z};
-        t.normal = geometricNormal(t.v);
-    }
-    return mesh;
-}
-
 int shaftSegments(const UspDimensions& d) {
     return std::max(32, d.segments / 4);
 }
@@ -198,7 +189,7 @@ double fillHeight(const UspDimensions& d) {
     return 0.5 * (lo + hi);
 }
 
-TriangleMesh vesselMesh(const UspDimensions& d) {
+TriangleMesh vesselMesh(const UspDimensions& d, int meridianSegments) {
     const double R = d.vesselRadius();
     const int N = d.segments;
     const double f = areaPreservingFactor(N);
@@ -206,7 +197,7 @@ TriangleMesh vesselMesh(const UspDimensions& d) {
     // radius ≈ R sin φ; by Pappus the hemisphere then lacks ≈ πR³Δφ²/6, a fraction
     // Δφ²/4 = π²/(16M²) of 2πR³/3. M = ⌈π/(4√1e-4)⌉ = 79 keeps it below 1e-4; the x–y
     // faceting costs nothing (area-preserving radius).
-    const int M = int(std::ceil(pi / (4 * std::sqrt(1e-4))));
+    const int M = meridianSegments > 0 ? meridianSegments : int(std::ceil(pi / (4 * std::sqrt(1e-4))));
     std::vector<std::vector<Vec3>> rings;
     for (int k = 1; k <= M; ++k) {
         const double phi = 0.5 * pi * k / M; // from the bottom pole
@@ -223,6 +214,15 @@ TriangleMesh vesselMesh(const UspDimensions& d) {
     return mesh;
 }
 
+TriangleMesh rotatedAboutAxis(TriangleMesh mesh, double angle) {
+    const double c = std::cos(angle), s = std::sin(angle);
+    for (Triangle& t : mesh.triangles) {
+        for (Vec3& p : t.v) p = {c * p.x - s * p.y, s * p.x + c * p.y, p.z};
+        t.normal = geometricNormal(t.v);
+    }
+    return mesh;
+}
+
 TriangleMesh paddleMesh(const UspDimensions& d, double angle_rad) {
     if (d.bladeSideLength() < 0)
         throw InputError("paddle: topChord = " + num(d.topChord) + " m, bottomChord = " + num(d.bottomChord) +
@@ -231,7 +231,7 @@ TriangleMesh paddleMesh(const UspDimensions& d, double angle_rad) {
     TriangleMesh mesh = blade(d);
     mesh.append(cylinder(0.5 * d.shaftDiameter, d.bladeClearance, d.vesselHeight, shaftSegments(d)));
     mesh.name = "paddle";
-    return angle_rad == 0.0 ? mesh : rotated(std::move(mesh), angle_rad);
+    return angle_rad == 0.0 ? mesh : rotatedAboutAxis(std::move(mesh), angle_rad);
 }
 
 TriangleMesh dieMesh(const UspDimensions& d) {

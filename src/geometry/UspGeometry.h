@@ -45,12 +45,15 @@ struct UspDimensions {
 UspDimensions readUspDimensions(const Dict& geometry, std::vector<std::string>& warnings);
 
 // The liquid space: a cylinder of radius R = diameter/2 on a hemispherical bottom centred at
-// z = R, closed by a flat cap at z = vesselHeight; normals point out of the liquid.
-TriangleMesh vesselMesh(const UspDimensions& dims);
+// z = R, closed by a flat cap at z = vesselHeight; normals point out of the liquid. The bowl's
+// meridian in meridianSegments chords (0: enough for its volume within 1e-4, 79).
+TriangleMesh vesselMesh(const UspDimensions& dims, int meridianSegments = 0);
 
 // Blade and shaft as two overlapping closed shells (voxelise with the winding rule for their
 // union), the blade in the x–z plane before rotation by angle_rad about the z axis.
 TriangleMesh paddleMesh(const UspDimensions& dims, double angle_rad = 0.0);
+// `mesh` turned by `angle` (rad) about the z axis, right-handed (the paddle's sense).
+TriangleMesh rotatedAboutAxis(TriangleMesh mesh, double angle);
 
 // Compaction tooling for LIGGGHTS (open surfaces): the die wall as a tube of dieDiameter and
 // dieHeight from z = 0, normals towards the axis; the punch as a disc of punchDiameter at

@@ -1,5 +1,5 @@
 # Whole-case tests: the tutorials and utilities as a user runs them.
-foreach(t quickstart checkCaseTypo checkCaseStability cloneCase)
+foreach(t quickstart checkCaseTypo checkCaseStability cloneCase coning)
   add_test(NAME case.${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
   set_tests_properties(case.${t} PROPERTIES TIMEOUT 300 ENVIRONMENT "OMP_NUM_THREADS=1")
 endforeach()

@@ -1,0 +1,549 @@
+#include "DissolveTablet.h"
+
+#include "core/Control.h"
+#include "core/Error.h"
+#include "core/Log.h"
+#include "core/NumberText.h"
+#include "core/TimeLoop.h"
+#include "core/TimeName.h"
+#include "coupling/FluidLoads.h"
+#include "coupling/InnerInertia.h"
+#include "dem/Compaction.h"
+#include "dem/Liggghts.h"
+#include "flow/SpinUp.h"
+#include "geometry/Stl.h"
+#include "io/CsvWriter.h"
+#include "io/PvdCollection.h"
+#include "io/TimeFolder.h"
+#include "io/VtkWriters.h"
+
+#include <fix_mesh_surface.h>
+#include <lammps.h>
+#include <modify.h>
+#include <tri_mesh.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <numbers>
+#include <optional>
+
+namespace tabletsim::dissolution {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double gravity = 9.81;
+constexpr double nearAxis = 0.010;   // m: the coning fraction counts particles this close to the axis
+constexpr double histogramBin = 2e-3; // m, radial bins of radialHistogram.csv
+constexpr int particleType = 1, wallType = 2;
+
+std::string num(double v) { return exactText(v); }
+
+double sphereVolume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r; }
+
+// The height of the hemispherical bowl's surface at distance rho from the axis.
+double bowlHeight(const UspDimensions& d, double rho) {
+    const double R = d.vesselRadius();
+    return R - std::sqrt(std::max(0.0, R * R - rho * rho));
+}
+
+// LIGGGHTS' set-up: box (the vessel's width, up to `top`), Hertz contacts, gravity, the liquid's loads, the integrator; a fresh
+// run inserts the heap. Walls (vessel, paddle) come separately, their fix ids new at every start
+// (see wallCommands).
+std::vector<std::string> setupCommands(const DissolutionSettings& d, const flow::FlowSetup& s, const DemStepPlan& plan,
+                                       double top, const fs::path& restart) {
+    const HeapSource& h = d.heap;
+    const double L = s.dims.vesselRadius() + 4 * h.radius;
+    std::vector<std::string> c{"atom_style granular", "atom_modify map array",      "boundary f f f",
+                               "newton off",          "communicate single vel yes", "units si"};
+    if (restart.empty()) {
+        c.push_back("region domain block " + num(-L) + " " + num(L) + " " + num(-L) + " " + num(L) + " " +
+                    num(-4 * h.radius) + " " + num(top + 4 * h.radius) + " units box");
+        c.push_back("create_box 2 domain");
+    } else {
+        c.push_back("read_restart " + restart.string());
+    }
+    c.push_back("neighbor " + num(h.radius) + " bin");
+    // Bins of 6 radii, not LIGGGHTS' half cutoff: every run call makes it bin the static vessel's
+    // triangles afresh at the next rebuild, and a coupled run calls run every lattice step.
+    c.push_back("neigh_modify delay 0 binsize " + num(10 * h.radius));
+    const CoupledContact& k = d.contact;
+    c.push_back("fix mE all property/global youngsModulus peratomtype " + num(k.youngsModulus) + " " +
+                num(k.youngsModulus));
+    c.push_back("fix mNu all property/global poissonsRatio peratomtype " + num(k.poissonRatio) + " " +
+                num(k.poissonRatio));
+    c.push_back(dem::pairProperty("mRest", "coefficientRestitution", 2, k.restitution));
+    c.push_back(dem::pairProperty("mMu", "coefficientFriction", 2, k.friction));
+    c.push_back(dem::pairProperty("mMuR", "coefficientRollingFriction", 2, k.rollingFriction));
+    c.push_back("pair_style gran model hertz tangential history rolling_friction cdt");
+    c.push_back("pair_coeff * *");
+    c.push_back("timestep " + num(plan.dt));
+    c.push_back("fix gravity all gravity " + num(gravity) + " vector 0.0 0.0 -1.0");
+    if (restart.empty()) {
+        // Above the bowl at the cylinder's rim, as high as a loose fill of solid fraction 0.15
+        // (insert/pack placed 57 of 60 at 0.25).
+        const double bottom = bowlHeight(s.dims, h.spreadRadius) + 1.1 * h.radius;
+        const double height =
+            std::max(4 * h.radius, double(h.count) * sphereVolume(h.radius) /
+                                       (0.15 * std::numbers::pi * std::pow(h.spreadRadius - h.radius, 2)));
+        c.push_back("region heap cylinder z 0 0 " + num(h.spreadRadius - 1.05 * h.radius) + " " + num(bottom) + " " +
+                    num(bottom + height) + " units box");
+        c.push_back("fix heapTemplate all particletemplate/sphere " + std::to_string(dem::liggghtsSeed(3 * h.seed)) +
+                    " atom_type " + std::to_string(particleType) + " density constant " + num(h.density) +
+                    " radius constant " + num(h.radius));
+        c.push_back("fix heapDistribution all particledistribution/discrete " +
+                    std::to_string(dem::liggghtsSeed(3 * h.seed + 1)) + " 1 heapTemplate 1.0");
+        c.push_back("fix heapInsert all insert/pack seed " + std::to_string(dem::liggghtsSeed(3 * h.seed + 2)) +
+                    " distributiontemplate heapDistribution vel constant 0 0 0 insert_every once overlapcheck yes "
+                    "all_in yes particles_in_region " +
+                    std::to_string(h.count) + " region heap ntry_mc 10000");
+    }
+    for (const auto& cmd : coupling::FluidLoads::commands()) c.push_back(cmd);
+    c.push_back("fix integrate all nve/sphere");
+    c.push_back("thermo_style custom step atoms ke");
+    c.push_back("thermo_modify lost ignore norm no");
+    c.push_back("thermo 100000");
+    return c;
+}
+
+// The vessel and the paddle (written at `angle` into `dir`) as LIGGGHTS walls. The ids carry the
+// start's step: a continued run makes them afresh from the meshes at their present place rather
+// than restoring a moved mesh from the restart (its particle–wall contact history restarts).
+// curvature_tolerant: the facets of shaft and bowl meet at angles under LIGGGHTS' default check.
+std::vector<std::string> wallCommands(const fs::path& dir, const std::string& id) {
+    return {"fix vessel" + id + " all mesh/surface file " + (dir / "vessel.stl").string() + " type " +
+                std::to_string(wallType) + " curvature_tolerant yes",
+            "fix paddle" + id + " all mesh/surface file " + (dir / ("paddle" + id + ".stl")).string() + " type " +
+                std::to_string(wallType) + " curvature_tolerant yes",
+            "fix walls" + id + " all wall/gran model hertz tangential history rolling_friction cdt mesh n_meshes 2 "
+                              "meshes vessel" + id + " paddle" + id};
+}
+
+// Where a paddle mesh points (rad, modulo π): the principal axis of its element centres in the
+// x–y plane, ½ atan2(2 Σxy, Σ(x² − y²)) (collective over LIGGGHTS' ranks for `fixId`; from the
+// TriangleMesh when given).
+double paddleAzimuth(const TriangleMesh* mesh, dem::Liggghts* lig, const std::string& fixId, MPI_Comm comm) {
+    double sums[2] = {0, 0}; // Σ 2xy, Σ (x² − y²)
+    const auto add = [&](double x, double y) {
+        sums[0] += 2 * x * y;
+        sums[1] += x * x - y * y;
+    };
+    if (mesh) {
+        for (const auto& t : mesh->triangles)
+            add((t.v[0].x + t.v[1].x + t.v[2].x) / 3, (t.v[0].y + t.v[1].y + t.v[2].y) / 3);
+    } else {
+        auto& modify = *lig->lammps().modify;
+        auto* fix = static_cast<LAMMPS_NS::FixMeshSurface*>(modify.fix[modify.find_fix(fixId.c_str())]);
+        LAMMPS_NS::TriMesh* tri = fix->triMesh();
+        for (int i = 0; i < tri->sizeLocal(); ++i) {
+            double c[3];
+            tri->center(i, c);
+            add(c[0], c[1]);
+        }
+        MPI_Allreduce(MPI_IN_PLACE, sums, 2, MPI_DOUBLE, MPI_SUM, comm);
+    }
+    return 0.5 * std::atan2(sums[0], sums[1]);
+}
+
+// Radial position of particle i from the axis.
+double radial(const dem::Particles& p, std::size_t i) { return std::hypot(p.x[3 * i], p.x[3 * i + 1]); }
+
+// The heap's numbers (postProcessing/particles/<t>/particles.csv).
+struct HeapStats {
+    double meanHeight = 0, meanRadial = 0, radialSpread = 0, nearAxis = 0, meanSpeed = 0, maxSpeed = 0;
+};
+HeapStats heapStats(const dem::Particles& p) {
+    HeapStats s;
+    const double n = double(std::max<std::size_t>(1, p.size()));
+    double sumR2 = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const double r = radial(p, i);
+        const double speed = std::hypot(p.v[3 * i], p.v[3 * i + 1], p.v[3 * i + 2]);
+        s.meanHeight += p.x[3 * i + 2] / n;
+        s.meanRadial += r / n;
+        sumR2 += r * r / n;
+        s.nearAxis += r < nearAxis ? 1.0 : 0.0;
+        s.meanSpeed += speed / n;
+        s.maxSpeed = std::max(s.maxSpeed, speed);
+    }
+    s.nearAxis /= n;
+    s.radialSpread = std::sqrt(std::max(0.0, sumR2 - s.meanRadial * s.meanRadial));
+    return s;
+}
+
+} // namespace
+
+DemStepPlan demStepPlan(const DissolutionSettings& d, double latticeDt, double tipSpeed) {
+    const double r = d.heap.radius, m = d.heap.density * sphereVolume(r);
+    dem::ContactPair pair;
+    pair.youngsModulus = d.contact.youngsModulus;
+    pair.poissonRatio = d.contact.poissonRatio;
+    pair.density = d.heap.density;
+    pair.radius = r;
+    // A particle struck by the blade's tip; particle–particle (r/2, m/2) lasts as long as
+    // particle–wall (r, m) in the Hertz impact: the time goes as (m²/r)^(1/5).
+    pair.impactVelocity = tipSpeed;
+    pair.effectiveRadius = 0.5 * r;
+    pair.effectiveMass = 0.5 * m;
+    DemStepPlan plan;
+    dem::ContactModel hertz;
+    hertz.type = "hertz";
+    plan.contact = dem::contactLaw("hertz").contactTime(hertz, pair);
+    const double wanted = plan.contact.seconds / d.contact.stepsPerContact;
+    plan.subSteps = std::max<long long>(d.demSubSteps, (long long)std::ceil(latticeDt / wanted * (1 - 1e-12)));
+    plan.dt = latticeDt / double(plan.subSteps);
+    return plan;
+}
+
+void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun) {
+    int rank = 0, ranks = 1;
+    MPI_Comm_rank(comm, &rank);
+    MPI_Comm_size(comm, &ranks);
+    auto& o = Log::out();
+    const Dict controlDict = c.dictionary("control");
+    const Control control = readControl(controlDict);
+    controlDict.checkUnknown();
+    flow::checkDecomposition(c, ranks);
+    const Dict dissolutionDict = c.dictionary("dissolution");
+    const DissolutionSettings d = readDissolutionSettings(dissolutionDict);
+    dissolutionDict.checkUnknown();
+
+    // The flow it starts from: a developed spinUpFlow folder at the case's rpm, or its own.
+    const std::optional<io::TimeEntry> from = io::startTime(c.root(), control);
+    if (!from)
+        throw InputError(fs::absolute(c.root()).string() +
+                         ": no time folder to start from: run spinUpFlow first (dissolveTablet adds particles to a "
+                         "developed flow)");
+    const io::TimeInfo info = io::readTimeInfo(from->folder);
+    const std::string folderName = from->folder.filename().string();
+    const bool continued = info.application == "dissolveTablet";
+    if (!continued && info.application != "spinUpFlow" && info.application != "mapFields")
+        throw InputError(from->folder.string() + "/time.yaml: written by " + info.application +
+                         ", not spinUpFlow: dissolveTablet starts from a developed flow");
+    const auto number = [&](const char* key) {
+        if (!info.extra[key]) throw InputError(from->folder.string() + "/time.yaml: no " + std::string(key));
+        return std::stod(info.extra[key].as<std::string>());
+    };
+    if (!continued && !info.extra["developed"].as<bool>(false))
+        throw InputError(from->folder.string() +
+                         ": the flow there is not developed (time.yaml developed: false): run spinUpFlow on until it "
+                         "is (raise spinUp.endTime in system/control.yaml), then dissolveTablet");
+    const int writtenRanks = info.extra["ranks"].as<int>();
+    if (writtenRanks != ranks)
+        throw InputError(from->folder.string() + " was written by " + std::to_string(writtenRanks) +
+                         " ranks: run with numberOfRanks " + std::to_string(writtenRanks) +
+                         " in system/decompose.yaml");
+    std::vector<std::string> warnings;
+    const flow::FlowSetup setup = flow::readFlowSetup(c, warnings);
+    for (const auto& w : warnings) Log::warning(w);
+    const auto& u = setup.units;
+    if (number("rpm") != setup.fluid.rpm)
+        throw InputError(from->folder.string() + ": the flow there turns at " + exactText(number("rpm")) +
+                         " rpm, system/fluid.yaml says " + exactText(setup.fluid.rpm) +
+                         " rpm: spin the flow up at that speed first (spinUpFlow; mapFields to start from another "
+                         "speed's flow)");
+    if (std::abs(info.dt - u.dt) > 1e-12 * u.dt)
+        throw InputError(from->folder.string() + ": written with dt = " + exactText(info.dt) +
+                         " s, this case has " + exactText(u.dt) +
+                         " s: keep fluid.yaml's resolution and latticeTipVelocity");
+    if (setup.fluid.rampTime > 0 && info.time < setup.fluid.rampTime)
+        throw InputError(from->folder.string() + ": the paddle is still ramping up (rampTime " +
+                         exactText(setup.fluid.rampTime) + " s): run spinUpFlow on");
+
+    const DemStepPlan plan = demStepPlan(d, u.dt, u.tipSpeed);
+    const HeapSource& h = d.heap;
+    const bool resolvedMode = resolved(d, 2 * h.radius, u.dx);
+    const double flowStart = info.time;
+    const double insertion = continued ? number("insertionTime") : flowStart;
+    const double releaseStart = flowStart - insertion;
+    double angle = number("paddleAngle");
+    const double omega = flow::paddleOmega(setup.fluid, flowStart);
+    o << std::setprecision(5) << "Flow: " << folderName << " (" << info.application << ", " << setup.fluid.rpm
+      << " rpm), dx = " << u.dx * 1e3 << " mm, dt = " << u.dt << " s, " << setup.fluid.collision
+      << (setup.fluid.les ? " + Smagorinsky" : "") << "\n"
+      << "Particles: " << h.count << " spheres of d = " << 2e3 * h.radius << " mm (" << 2 * h.radius / u.dx
+      << " cells), " << h.density << " kg/m^3: "
+      << (resolvedMode ? "resolved (PSM)"
+                       : "unresolved (" + d.drag + " drag over a kernel of half-width " + exactText(d.kernelHalfWidth) +
+                             " cells)")
+      << ", resolved from " << d.resolvedDiameter << " cells across\n"
+      << "DEM: Hertz, E = " << d.contact.youngsModulus << " Pa; " << plan.contact.branch << ", contact time "
+      << plan.contact.seconds << " s; " << plan.subSteps << " steps of " << plan.dt << " s per lattice step ("
+      << plan.contact.seconds / plan.dt << " per contact)\n";
+    if (continued)
+        o << "Continuing from time " << folderName << " (release time " << releaseStart << " s, particles inserted at "
+          << insertion << " s of the flow)\n";
+    else
+        o << "Release at t = 0: the flow's time " << folderName << "\n";
+    if (dryRun) {
+        o << "\n-dry-run: nothing computed, nothing written\n";
+        return;
+    }
+
+    // The flow.
+    std::unique_ptr<flow::VesselFlow> flow = flow::makeVesselFlow(setup, comm);
+    flow->readState(from->folder);
+    flow->setSteps(info.step);
+
+    // LIGGGHTS, its meshes and input in liggghts/.
+    const fs::path work = c.root() / "liggghts";
+    const std::string wallId = "S" + std::to_string(info.step);
+    // LIGGGHTS' walls: the case's STLs, else the USP shapes coarsened and closed at the liquid
+    // surface (64 facets around, 20 down the bowl: within 0.06 mm of the round wall). The
+    // lattice's vessel (40k triangles to the rim) made LIGGGHTS' mesh neighbour lists most of a
+    // DEM step.
+    UspDimensions coarse = setup.dims;
+    coarse.segments = 64;
+    coarse.vesselHeight = setup.lattice.fillHeight;
+    const fs::path ownVessel = c.constant("geometry/vessel.stl"), ownPaddle = c.constant("geometry/paddle.stl");
+    const TriangleMesh vessel = fs::exists(ownVessel) ? setup.vessel : vesselMesh(coarse, 20);
+    const TriangleMesh paddle = rotatedAboutAxis(fs::exists(ownPaddle) ? setup.paddle : paddleMesh(coarse), angle);
+    double top = 0;
+    for (const TriangleMesh* m : {&vessel, &paddle})
+        for (const auto& t : m->triangles)
+            for (const auto& v : t.v) top = std::max(top, v.z);
+    if (rank == 0) {
+        fs::create_directories(work);
+        writeStl(work / "vessel.stl", vessel, StlFormat::ascii);
+        writeStl(work / ("paddle" + wallId + ".stl"), paddle, StlFormat::ascii);
+    }
+    MPI_Barrier(comm);
+    dem::Liggghts lig(comm, work / ("log.liggghts." + timeName(flowStart)));
+    const fs::path restart = continued ? from->folder / "liggghts.restart" : fs::path();
+    lig.commands(setupCommands(d, setup, plan, top, restart));
+    lig.commands(wallCommands(work, wallId));
+    coupling::FluidLoads loads;
+    loads.attach(lig);
+    loads.setBuoyancy(setup.fluid.density, {0, 0, -gravity});
+    const std::string turn = "fix turn" + wallId + " all move/mesh mesh paddle" + wallId +
+                             " rotate origin 0. 0. 0. axis 0. 0. 1. period " + num(2 * std::numbers::pi / omega);
+    double releaseMean = 0; // mean distance from the axis at release
+    if (continued) {
+        lig.commands({turn});
+        lig.screenOn(true);
+        lig.run(0, true);
+        lig.screenOn(false);
+        const dem::Particles all = lig.gather();
+        int same = 1;
+        if (rank == 0) same = dem::particleHash(all) == info.extra["particleHash"].as<std::string>("");
+        MPI_Bcast(&same, 1, MPI_INT, 0, comm);
+        if (!same)
+            throw Error("the LIGGGHTS restart of " + folderName + " does not give the particle state written there");
+        releaseMean = number("releaseMeanRadius");
+        o << "Particle state identical to the one written (" << lig.particleCount() << " particles)\n";
+    } else {
+        // Insert, then settle in the still liquid: gravity less buoyancy against Stokes drag
+        // (the lattice is not stepped: the flow's clock stands until release).
+        lig.screenOn(true);
+        lig.run(1, true);
+        lig.screenOn(false);
+        if (lig.particleCount() != h.count)
+            throw InputError(c.system("dissolution").string() + ": particles.heap.count " + std::to_string(h.count) +
+                             ": LIGGGHTS inserted " +
+                             std::to_string(lig.particleCount()) + " of " + std::to_string(h.count) +
+                             " particles: raise particles.heap.spreadRadius or lower count");
+        const double stokes = 3 * std::numbers::pi * setup.fluid.density * setup.fluid.kinematicViscosity * 2 * h.radius;
+        lig.execute("fix settleDrag all viscous " + num(stokes));
+        const long long chunk = std::max<long long>(1, std::llround(0.01 / plan.dt));
+        double settled = 0, speed = 0;
+        do {
+            lig.run(chunk);
+            settled += double(chunk) * plan.dt;
+            speed = lig.maxSpeed();
+        } while (speed > h.settledVelocity && settled < h.settleTime);
+        lig.execute("unfix settleDrag");
+        if (speed > h.settledVelocity)
+            Log::warning("the heap did not settle within particles.heap.settleTime = " + exactText(h.settleTime) +
+                         " s (fastest particle " + exactText(speed) + " m/s): released as it is");
+        const dem::Particles all = lig.gatherAll();
+        const HeapStats s = heapStats(all);
+        releaseMean = s.meanRadial;
+        o << "Heap settled in " << settled << " s of DEM time: mean height " << s.meanHeight * 1e3
+          << " mm, mean distance from the axis " << s.meanRadial * 1e3 << " mm (spread " << s.radialSpread * 1e3
+          << " mm), " << 100 * s.nearAxis << " % within " << nearAxis * 1e3 << " mm; fastest " << speed << " m/s\n";
+        lig.commands({turn});
+        lig.run(0, true); // a moving mesh needs LIGGGHTS' set-up before its first step
+    }
+    // The paddle LIGGGHTS turns must stand where the lattice's does: checked at every write.
+    const TriangleMesh unturned = fs::exists(ownPaddle) ? setup.paddle : paddleMesh(coarse);
+    const auto checkPaddle = [&](double at) {
+        const TriangleMesh there = rotatedAboutAxis(unturned, at);
+        const double off = std::remainder(paddleAzimuth(nullptr, &lig, "paddle" + wallId, comm) -
+                                              paddleAzimuth(&there, nullptr, {}, comm), std::numbers::pi);
+        if (std::abs(off) > 1e-6)
+            throw Error("LIGGGHTS' paddle stands " + exactText(off) + " rad from the lattice's at angle " +
+                        exactText(at) + " rad: the DEM and the flow have parted (a bug; please report it)");
+    };
+    checkPaddle(angle);
+    if (rank == 0) {
+        std::ofstream in(work / ("in.dissolveTablet." + timeName(flowStart)));
+        in << lig.script();
+    }
+
+    // postProcessing/particles/<start>/: a row every sampleInterval, the radial histogram at each write.
+    std::unique_ptr<io::CsvWriter> csv, histogram;
+    if (rank == 0) {
+        const fs::path dir = c.postProcessing("particles") / timeName(flowStart);
+        fs::create_directories(dir);
+        csv = std::make_unique<io::CsvWriter>(
+            dir / "particles.csv",
+            std::vector<std::string>{"time [s]", "releaseTime [s]", "particles [-]", "resolved [-]", "unresolved [-]",
+                                     "meanHeight [m]", "meanRadialPosition [m]", "radialSpread [m]",
+                                     "meanRadialChange [m]", "fractionNearAxis [-]", "meanSpeed [m/s]",
+                                     "maxSpeed [m/s]", "fluidForceZ [N]"},
+            io::CsvWriter::Mode::overwrite);
+        histogram = std::make_unique<io::CsvWriter>(dir / "radialHistogram.csv",
+                                                    std::vector<std::string>{"time [s]", "releaseTime [s]", "rInner [m]",
+                                                                             "rOuter [m]", "count [-]",
+                                                                             "perArea [1/m2]"},
+                                                    io::CsvWriter::Mode::overwrite);
+    }
+    io::PvdCollection pvd = io::PvdCollection::loadOrCreate(c.root() / "dissolveTablet.pvd");
+    if (rank == 0) pvd.dropAfter(flowStart);
+
+    coupling::InnerInertia inner;
+    std::vector<flow::FlowParticle> inFlow;
+    std::vector<std::array<double, 3>> forces, torques;
+    std::vector<bool> isResolved;
+    double fluidForceZ = 0;
+    long long resolvedCount = -1;
+    // Wall time of the coupled step's parts (s): lattice, particle mapping, DEM, exchange.
+    double tFlow = 0, tMap = 0, tDem = 0, tExchange = 0;
+    using Clock = std::chrono::steady_clock;
+    const auto since = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+
+    StageControl stage = control.dissolution;
+    TimeLoop loop(releaseStart, info.step, u.dt, stage, control, flow->cells());
+    double nextSample = releaseStart;
+    const auto sampleRow = [&](double release) {
+        const dem::Particles all = lig.gatherAll();
+        if (rank != 0) return;
+        const HeapStats s = heapStats(all);
+        const double nRes = double(std::count(isResolved.begin(), isResolved.end(), true));
+        csv->row({insertion + release, release, double(all.size()), nRes, double(all.size()) - nRes, s.meanHeight,
+                  s.meanRadial, s.radialSpread, s.meanRadial - releaseMean, s.nearAxis, s.meanSpeed, s.maxSpeed,
+                  fluidForceZ});
+    };
+    while (loop.run()) {
+        const double release = loop.time();
+        auto t0 = Clock::now();
+        const dem::Particles all = lig.gatherAll();
+        const std::size_t n = all.size();
+        inFlow.resize(n);
+        isResolved.resize(n);
+        long long nowResolved = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            flow::FlowParticle& p = inFlow[i];
+            for (int a = 0; a < 3; ++a) {
+                p.centre[std::size_t(a)] = all.x[3 * i + std::size_t(a)];
+                p.velocity[std::size_t(a)] = all.v[3 * i + std::size_t(a)];
+                p.spin[std::size_t(a)] = all.omega[3 * i + std::size_t(a)];
+            }
+            p.radius = all.radius[i];
+            p.resolved = isResolved[i] = resolved(d, 2 * p.radius, u.dx);
+            nowResolved += p.resolved;
+        }
+        if (nowResolved != resolvedCount) {
+            o << "t = " << release << " s: " << nowResolved << " particles resolved, " << n - std::size_t(nowResolved)
+              << " unresolved\n";
+            resolvedCount = nowResolved;
+        }
+        tExchange += since(t0);
+        t0 = Clock::now();
+        flow->setParticles(inFlow, d.kernelHalfWidth);
+        tMap += since(t0);
+        t0 = Clock::now();
+        flow->step(angle, omega);
+        angle += omega * u.dt;
+        tFlow += since(t0);
+        t0 = Clock::now();
+        const std::vector<flow::FlowParticleLoad> fluid = flow->particleLoads();
+        forces.resize(n);
+        torques.resize(n);
+        fluidForceZ = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            forces[i] = fluid[i].force;
+            torques[i] = fluid[i].torque;
+            fluidForceZ += forces[i][2];
+        }
+        inner.correct(all, setup.fluid.density, u.dt, forces, torques, &isResolved);
+        loads.set(all.tag, forces, torques);
+        tExchange += since(t0);
+        t0 = Clock::now();
+        lig.run(plan.subSteps);
+        tDem += since(t0);
+
+        if (release + 0.5 * u.dt >= nextSample) {
+            sampleRow(release);
+            nextSample += control.particleSampleInterval;
+        }
+        if (!loop.writeNow()) continue;
+        checkPaddle(angle);
+        io::TimeInfo written;
+        written.time = insertion + release;
+        written.step = loop.step();
+        written.application = "dissolveTablet";
+        written.input = folderName;
+        written.extra["developed"] = true;
+        written.extra["releaseTime"] = exactText(release);
+        written.extra["insertionTime"] = exactText(insertion);
+        written.extra["releaseMeanRadius"] = exactText(releaseMean);
+        written.extra["demTimeStep"] = exactText(plan.dt);
+        written.extra["demSubSteps"] = plan.subSteps;
+        const fs::path done = flow::writeFlowTime(
+            c, setup, *flow, pvd, written, angle, comm, [&](const fs::path& folder, YAML::Node& extra) {
+                lig.execute("write_restart " + (folder / "liggghts.restart").string());
+                const dem::Particles now = lig.gather();
+                if (rank == 0) {
+                    std::vector<double> radius = now.radius, force(3 * now.size(), 0.0);
+                    std::vector<std::int32_t> mode(now.size(), 0);
+                    // The fluid's load of the last step, by tag (gatherAll's order is by tag too).
+                    for (std::size_t i = 0; i < now.size() && i < n; ++i) {
+                        for (int a = 0; a < 3; ++a) force[3 * i + std::size_t(a)] = forces[i][std::size_t(a)];
+                        mode[i] = isResolved[i] ? 1 : 0;
+                    }
+                    const std::vector<io::PointArray> arrays{
+                        {"radius [m]", 1, std::span<const double>(radius)},
+                        {"type [-]", 1, std::span<const std::int32_t>(now.type)},
+                        {"id [-]", 1, std::span<const std::int32_t>(now.tag)},
+                        {"velocity [m/s]", 3, std::span<const double>(now.v)},
+                        {"fluidForce [N]", 3, std::span<const double>(force)},
+                        {"resolved [-]", 1, std::span<const std::int32_t>(mode)}};
+                    io::writeParticles(folder / "particles.vtp", now.x, arrays);
+                    extra["particleHash"] = dem::particleHash(now);
+                    extra["particles"] = (long long)now.size();
+                }
+                return std::vector<std::string>{"liggghts.restart"};
+            });
+        if (rank == 0) {
+            pvd.add(insertion + release, done / "particles.vtp", 2);
+            const dem::Particles now = lig.gatherAll();
+            std::vector<double> count(std::size_t(std::ceil(setup.dims.vesselRadius() / histogramBin)), 0.0);
+            for (std::size_t i = 0; i < now.size(); ++i)
+                count[std::min(count.size() - 1, std::size_t(radial(now, i) / histogramBin))] += 1;
+            for (std::size_t b = 0; b < count.size(); ++b) {
+                const double r0 = double(b) * histogramBin, r1 = r0 + histogramBin;
+                histogram->row({insertion + release, release, r0, r1, count[b],
+                                count[b] / (std::numbers::pi * (r1 * r1 - r0 * r0))});
+            }
+            const HeapStats s = heapStats(now);
+            o << "Release time " << release << " s: mean height " << s.meanHeight * 1e3 << " mm, distance from the axis "
+              << s.meanRadial * 1e3 << " mm (spread " << s.radialSpread * 1e3 << " mm, change "
+              << (s.meanRadial - releaseMean) * 1e3 << " mm), " << 100 * s.nearAxis << " % within "
+              << nearAxis * 1e3 << " mm\n";
+        } else {
+            lig.gatherAll(); // collective
+        }
+    }
+    const double total = tFlow + tMap + tDem + tExchange;
+    o << "Coupled steps: " << loop.step() - info.step << ", wall time " << total << " s: lattice "
+      << 100 * tFlow / std::max(total, 1e-300) << " %, particle mapping " << 100 * tMap / std::max(total, 1e-300)
+      << " %, DEM " << 100 * tDem / std::max(total, 1e-300) << " %, exchange " << 100 * tExchange / std::max(total, 1e-300)
+      << " %\n";
+}
+
+} // namespace tabletsim::dissolution

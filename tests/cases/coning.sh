@@ -1,0 +1,61 @@
+#!/bin/bash
+# The coning tutorial copied out of the tree: its Allrun -test (a developed 4 mm flow, a clone at
+# 100 rpm, 60 particles settled and released for 0.2 s) runs in under 60 s and writes what a user
+# looks for; a continued dissolveTablet starts from the exact particle state written and ends
+# where an uninterrupted run ends (radial spread within 2 %); bad hand-offs are refused, naming
+# what to change, with the case unchanged.
+. "$(dirname "$0")/copyTutorial.sh" "$1" "$2" uspII/coning coning
+
+start=$(date +%s.%N)
+./Allrun -test > allrun.out 2>&1 || { cat allrun.out; fail "Allrun -test failed"; }
+seconds=$(awk "BEGIN{print $(date +%s.%N) - $start}")
+echo "Allrun -test took $seconds s"
+awk "BEGIN{exit !($seconds < 60)}" || fail "Allrun -test took $seconds s (limit 60 s)"
+cd test/rpm100 || fail "no test/rpm100"
+for log in log.spinUpFlow log.dissolveTablet; do
+  [ "$(tail -n 1 "$log")" = End ] || fail "$log does not end with End"
+done
+last=$(ls -d [0-9]* | sort -g | tail -n 1)
+for f in U.pvti paddle.vtp particles.vtp liggghts.restart time.yaml; do
+  [ -s "$last/$f" ] || fail "$last/$f missing"
+done
+grep -q "application: dissolveTablet" "$last/time.yaml" || fail "$last was not written by dissolveTablet"
+grep -q "releaseTime: 0.199" "$last/time.yaml" || fail "$last/time.yaml has no release time 0.2 s"
+csv=$(ls postProcessing/particles/*/particles.csv)
+[ "$(wc -l < "$csv")" -ge 10 ] || fail "$csv has fewer than 10 rows"
+[ -s dissolveTablet.pvd ] || fail "no dissolveTablet.pvd"
+grep -q "60 unresolved" log.dissolveTablet || fail "the log does not say how many particles are unresolved"
+[ "$(wc -l < ../coning.csv)" = 2 ] || fail "coning.csv has no row for 100 rpm"
+
+# Continued: 0.1 s more from the last folder, against an uninterrupted run to 0.3 s from the
+# developed flow the first run started from (the latest spinUpFlow folder).
+release=$(grep -l "application: spinUpFlow" [0-9]*/time.yaml | sort -g | tail -n 1 | cut -d/ -f1)
+sed -i 's/^  endTime: 0.2$/  endTime: 0.3/' system/control.yaml
+cloneCase . ../whole > /dev/null 2>&1 || fail "cloneCase failed"
+cp -r "$release" ../whole/ || fail "no flow folder to start from"
+dissolveTablet > log.continued 2>&1 || { tail -20 log.continued; fail "the continued dissolveTablet failed"; }
+grep -q "Particle state identical to the one written (60 particles)" log.continued ||
+  fail "the continued run did not start from the particle state written"
+spreadOf() { tail -n 1 "$(ls -d postProcessing/particles/*/ | sort -t/ -k3 -g | tail -n 1)particles.csv" | cut -d, -f8; }
+continued=$(spreadOf)
+(cd ../whole && dissolveTablet > log.whole 2>&1) || { tail -20 ../whole/log.whole; fail "the uninterrupted run failed"; }
+whole=$(cd ../whole && spreadOf)
+echo "radial spread after 0.3 s: continued $continued m, uninterrupted $whole m"
+awk -v a="$continued" -v b="$whole" 'BEGIN{d = (a - b) / b; if (d < 0) d = -d; print "relative difference", d; exit !(d < 0.02)}' ||
+  fail "continued and uninterrupted runs differ by more than 2 %"
+
+# Bad hand-offs, each refused with the case unchanged.
+snapshot() { find . -type f ! -name 'bad*.out' -exec md5sum {} + | sort; }
+flowFolder=$(grep -l "application: spinUpFlow" [0-9]*/time.yaml | head -n 1 | cut -d/ -f1)
+mkdir ../undeveloped && cp -r system "$flowFolder" ../undeveloped/ || fail "copy failed"
+sed -i 's/^  developed: true/  developed: false/' "../undeveloped/$flowFolder/time.yaml"
+(cd ../undeveloped && dissolveTablet > bad1.out 2>&1) && fail "dissolveTablet started from an undeveloped flow"
+grep -q "not developed.*run spinUpFlow" ../undeveloped/bad1.out || { cat ../undeveloped/bad1.out; fail "no word of spinUpFlow"; }
+[ "$(ls ../undeveloped | grep -c '^[0-9]')" = 1 ] || fail "the refused run wrote a time folder"
+last=$(ls -d [0-9]* | sort -g | tail -n 1)
+printf 'x' | dd of="$last/liggghts.restart" bs=1 seek=100 conv=notrunc 2> /dev/null
+before=$(snapshot)
+dissolveTablet > bad2.out 2>&1 && fail "dissolveTablet continued from a changed restart file"
+grep -q "liggghts.restart" bad2.out || { cat bad2.out; fail "the changed restart file is not named"; }
+[ "$before" = "$(snapshot)" ] || fail "the refused run changed the case"
+echo "coning tutorial: ran in $seconds s, continued, refused bad hand-offs"
