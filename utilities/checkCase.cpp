@@ -9,6 +9,7 @@
 #include "dem/Compaction.h"
 #include "dem/DemSettings.h"
 #include "dissolution/DissolutionSettings.h"
+#include "dissolution/DissolveTablet.h"
 #include "geometry/UspGeometry.h"
 #include "lbm/FluidSettings.h"
 #include "flow/Throughput.h"
@@ -248,20 +249,44 @@ int main(int argc, char** argv) {
             }
         }
         // --- Particles in the flow: each size class's coupling mode on the flow's cells. ---
-        if (contents.dissolution && contents.dem && contents.fluid && contents.geometry) {
+        if (contents.dissolution && contents.fluid && contents.geometry) {
             const dissolution::DissolutionSettings& d = *contents.dissolution;
-            const double dx = lbm::latticeUnits(*contents.fluid, contents.geometry->vesselDiameter,
-                                                0.5 * contents.geometry->topChord).dx;
+            const lbm::LatticeUnits u =
+                lbm::latticeUnits(*contents.fluid, contents.geometry->vesselDiameter, 0.5 * contents.geometry->topChord);
+            const double dx = u.dx;
             o << "\nParticles in the flow (dissolution.yaml coupling)\n"
               << "  resolved (PSM) from " << d.resolvedDiameter << " cells across; smaller: unresolved, " << d.drag
-              << " drag over a kernel of half-width " << d.kernelHalfWidth << " cells; " << d.demSubSteps
+              << " drag over a kernel of half-width " << d.kernelHalfWidth << " cells; at least " << d.demSubSteps
               << " DEM steps per coupling step\n";
-            for (const auto& t : contents.dem->types)
-                for (const auto& [radius, fraction] : dem::sizeClasses(t.size))
-                    o << "  " << std::left << std::setw(14) << t.name << std::right << " d = " << std::setprecision(4)
-                      << 2e3 * radius << " mm = " << 2 * radius / dx << " cells: "
-                      << (dissolution::resolved(d, 2 * radius, dx) ? "resolved" : "unresolved") << " ("
-                      << 100 * fraction << " % of its mass)\n";
+            if (contents.dem)
+                for (const auto& t : contents.dem->types)
+                    for (const auto& [radius, fraction] : dem::sizeClasses(t.size))
+                        o << "  " << std::left << std::setw(14) << t.name << std::right << " d = " << std::setprecision(4)
+                          << 2e3 * radius << " mm = " << 2 * radius / dx << " cells: "
+                          << (dissolution::resolved(d, 2 * radius, dx) ? "resolved" : "unresolved") << " ("
+                          << 100 * fraction << " % of its mass)\n";
+            const dissolution::HeapSource& h = d.heap;
+            const dissolution::HeapRegion r = dissolution::heapRegion(h, *contents.geometry);
+            const dissolution::DemStepPlan plan = dissolution::demStepPlan(d, u.dt, u.tipSpeed);
+            o << std::setprecision(4) << "  heap (dissolveTablet): " << h.count << " spheres of d = " << 2e3 * h.radius
+              << " mm = " << 2 * h.radius / dx << " cells, "
+              << (dissolution::resolved(d, 2 * h.radius, dx) ? "resolved" : "unresolved") << ", inserted within r < "
+              << r.radius * 1e3 << " mm from z = " << r.bottom * 1e3 << " to " << r.top * 1e3 << " mm\n"
+              << "  DEM: " << plan.contact.branch << ", contact time " << plan.contact.seconds << " s; "
+              << plan.subSteps << " steps of " << plan.dt << " s per lattice step (" << plan.contact.seconds / plan.dt
+              << " per contact), " << plan.subSteps / u.dt << " DEM steps per simulated second\n";
+            const double mlups = flow::expectedVesselMlups(flow::readThroughput(), *contents.fluid);
+            if (mlups > 0) {
+                const double cells = double(flow::vesselLattice(*contents.geometry, dx).box.cells());
+                o << "  wall time per simulated second: lattice " << formatClock(cells / (mlups * 1e6) / u.dt)
+                  << " at " << mlups << " MLUPS, the DEM's " << plan.subSteps / u.dt << " steps on top\n";
+            }
+            try {
+                dissolution::checkParticles(d, *contents.geometry, dx, "system/dissolution.yaml");
+            } catch (const InputError& e) {
+                o << "  ERROR\n" << e.what() << "\n\n";
+                ++errors;
+            }
         }
         // --- end of the DEM block ---
         if (errors > 0)

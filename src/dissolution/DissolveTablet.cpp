@@ -84,14 +84,9 @@ std::vector<std::string> setupCommands(const DissolutionSettings& d, const flow:
     c.push_back("timestep " + num(plan.dt));
     c.push_back("fix gravity all gravity " + num(gravity) + " vector 0.0 0.0 -1.0");
     if (restart.empty()) {
-        // Above the bowl at the cylinder's rim, as high as a loose fill of solid fraction 0.15
-        // (insert/pack placed 57 of 60 at 0.25).
-        const double bottom = bowlHeight(s.dims, h.spreadRadius) + 1.1 * h.radius;
-        const double height =
-            std::max(4 * h.radius, double(h.count) * sphereVolume(h.radius) /
-                                       (0.15 * std::numbers::pi * std::pow(h.spreadRadius - h.radius, 2)));
-        c.push_back("region heap cylinder z 0 0 " + num(h.spreadRadius - 1.05 * h.radius) + " " + num(bottom) + " " +
-                    num(bottom + height) + " units box");
+        const HeapRegion r = heapRegion(h, s.dims);
+        c.push_back("region heap cylinder z 0 0 " + num(r.radius) + " " + num(r.bottom) + " " + num(r.top) +
+                    " units box");
         c.push_back("fix heapTemplate all particletemplate/sphere " + std::to_string(dem::liggghtsSeed(3 * h.seed)) +
                     " atom_type " + std::to_string(particleType) + " density constant " + num(h.density) +
                     " radius constant " + num(h.radius));
@@ -177,6 +172,46 @@ HeapStats heapStats(const dem::Particles& p) {
 
 } // namespace
 
+HeapRegion heapRegion(const HeapSource& h, const UspDimensions& dims) {
+    HeapRegion r;
+    // Centres within spreadRadius − r, from above the bowl at that radius, as high as a loose
+    // fill of solid fraction 0.15 (insert/pack placed 57 of 60 at 0.25).
+    r.radius = h.spreadRadius - 1.05 * h.radius;
+    r.bottom = bowlHeight(dims, h.spreadRadius) + 1.1 * h.radius;
+    const double height = double(h.count) * sphereVolume(h.radius) /
+                          (0.15 * std::numbers::pi * std::pow(h.spreadRadius - h.radius, 2));
+    r.top = r.bottom + std::max(4 * h.radius, height);
+    return r;
+}
+
+void checkParticles(const DissolutionSettings& d, const UspDimensions& dims, double dx, const std::string& file) {
+    const HeapSource& h = d.heap;
+    const auto refuse = [&](const std::string& key, const std::string& what) {
+        throw InputError(file + ": error: key '" + key + "': " + what);
+    };
+    if (h.spreadRadius > 0.5 * dims.vesselRadius())
+        refuse("particles.heap.spreadRadius", exactText(h.spreadRadius) + " m is more than half the vessel's radius (" +
+                                                  exactText(0.5 * dims.vesselRadius()) +
+                                                  " m): the heap would lie on the bowl's flanks, not under the paddle");
+    const HeapRegion r = heapRegion(h, dims);
+    if (r.top + h.radius > dims.bladeClearance)
+        refuse("particles.heap.count", std::to_string(h.count) + " particles fill the insertion cylinder up to " +
+                                           exactText(r.top) + " m, above the blade's bottom edge (" +
+                                           exactText(dims.bladeClearance) +
+                                           " m): lower count or raise particles.heap.spreadRadius");
+    if (!resolved(d, 2 * h.radius, dx)) {
+        // An unresolved particle spreads over (2 × kernelHalfWidth)³ cells; Beetstra's closure
+        // holds to a solid fraction of 0.6.
+        const double kernel = std::pow(2 * d.kernelHalfWidth * dx, 3), share = sphereVolume(h.radius) / kernel;
+        if (share > 0.6)
+            refuse("coupling.kernelHalfWidth",
+                   "a particle of d = " + exactText(2 * h.radius / dx) + " cells fills " + exactText(share) +
+                       " of its kernel (at most 0.6): raise coupling.kernelHalfWidth to " +
+                       exactText(std::ceil(std::cbrt(sphereVolume(h.radius) / 0.6) / dx / 2 * 2) / 2) +
+                       ", or lower coupling.resolvedDiameter to resolve it");
+    }
+}
+
 DemStepPlan demStepPlan(const DissolutionSettings& d, double latticeDt, double tipSpeed) {
     const double r = d.heap.radius, m = d.heap.density * sphereVolume(r);
     dem::ContactPair pair;
@@ -254,6 +289,7 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun) {
         throw InputError(from->folder.string() + ": the paddle is still ramping up (rampTime " +
                          exactText(setup.fluid.rampTime) + " s): run spinUpFlow on");
 
+    checkParticles(d, setup.dims, u.dx, c.system("dissolution").string());
     const DemStepPlan plan = demStepPlan(d, u.dt, u.tipSpeed);
     const HeapSource& h = d.heap;
     const bool resolvedMode = resolved(d, 2 * h.radius, u.dx);
@@ -271,7 +307,7 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun) {
                        : "unresolved (" + d.drag + " drag over a kernel of half-width " + exactText(d.kernelHalfWidth) +
                              " cells)")
       << ", resolved from " << d.resolvedDiameter << " cells across\n"
-      << "DEM: Hertz, E = " << d.contact.youngsModulus << " Pa; " << plan.contact.branch << ", contact time "
+      << "DEM: E = " << d.contact.youngsModulus << " Pa; " << plan.contact.branch << ", contact time "
       << plan.contact.seconds << " s; " << plan.subSteps << " steps of " << plan.dt << " s per lattice step ("
       << plan.contact.seconds / plan.dt << " per contact)\n";
     if (continued)

@@ -10,6 +10,7 @@
 #include "DissolutionSettings.h"
 #include "core/Case.h"
 #include "dem/ContactLaw.h"
+#include "geometry/UspGeometry.h"
 
 #include <mpi.h>
 
@@ -24,6 +25,18 @@ struct DemStepPlan {
     double dt = 0;          // s, the lattice step / subSteps
 };
 DemStepPlan demStepPlan(const DissolutionSettings& d, double latticeDt, double tipSpeed);
+
+// The heap of particles.heap as dissolveTablet inserts it: a cylinder on the axis from just above
+// the bowl, as high as a loose fill (solid fraction 0.15) of `count` spheres.
+struct HeapRegion {
+    double radius = 0, bottom = 0, top = 0; // m
+};
+HeapRegion heapRegion(const HeapSource& h, const UspDimensions& dims);
+
+// Refuses (InputError naming `file` and the key) particles the coupled run cannot take: a heap
+// wider than the vessel's bottom or reaching the paddle, an unresolved particle too large for its
+// drag kernel (its solid fraction there above the closure's 0.6).
+void checkParticles(const DissolutionSettings& d, const UspDimensions& dims, double dx, const std::string& file);
 
 void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun);
 

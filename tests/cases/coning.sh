@@ -58,4 +58,14 @@ before=$(snapshot)
 dissolveTablet > bad2.out 2>&1 && fail "dissolveTablet continued from a changed restart file"
 grep -q "liggghts.restart" bad2.out || { cat bad2.out; fail "the changed restart file is not named"; }
 [ "$before" = "$(snapshot)" ] || fail "the refused run changed the case"
+# A heap wider than half the vessel's radius would lie on the bowl's flanks: checkCase and
+# dissolveTablet both refuse it, naming the key.
+cd ../undeveloped || exit 1
+sed -i 's/^    spreadRadius: .*/    spreadRadius: 0.03/' system/dissolution.yaml
+sed -i 's/^  developed: false/  developed: true/' "$flowFolder/time.yaml"
+checkCase > bad3.out 2>&1 && { cat bad3.out; fail "checkCase accepted a heap 30 mm wide"; }
+grep -q "particles.heap.spreadRadius" bad3.out || { cat bad3.out; fail "checkCase did not name spreadRadius"; }
+dissolveTablet > bad4.out 2>&1 && fail "dissolveTablet accepted a heap 30 mm wide"
+grep -q "particles.heap.spreadRadius" bad4.out || { cat bad4.out; fail "dissolveTablet did not name spreadRadius"; }
+[ "$(ls | grep -c '^[0-9]')" = 1 ] || fail "the refused run wrote a time folder"
 echo "coning tutorial: ran in $seconds s, continued, refused bad hand-offs"
