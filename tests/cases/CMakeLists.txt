@@ -3,3 +3,5 @@ foreach(t quickstart checkCaseTypo checkCaseStability cloneCase coning)
   add_test(NAME case.${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
   set_tests_properties(case.${t} PROPERTIES TIMEOUT 300 ENVIRONMENT "OMP_NUM_THREADS=1")
 endforeach()
+# The coning case runs the tutorial, a continued and an uninterrupted run, and a 2-rank one.
+set_tests_properties(case.coning PROPERTIES TIMEOUT 900)

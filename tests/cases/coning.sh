@@ -68,4 +68,17 @@ grep -q "particles.heap.spreadRadius" bad3.out || { cat bad3.out; fail "checkCas
 dissolveTablet > bad4.out 2>&1 && fail "dissolveTablet accepted a heap 30 mm wide"
 grep -q "particles.heap.spreadRadius" bad4.out || { cat bad4.out; fail "dissolveTablet did not name spreadRadius"; }
 [ "$(ls | grep -c '^[0-9]')" = 1 ] || fail "the refused run wrote a time folder"
-echo "coning tutorial: ran in $seconds s, continued, refused bad hand-offs"
+# 2 ranks against 1 (LIGGGHTS is not bitwise across ranks): the same case from rest on 2 ranks,
+# the heap's radial spread after the 0.2 s of release within 2 % of the 1-rank run's.
+cd .. || exit 1
+mkdir parallel && cp -r base/system parallel/ && cd parallel || exit 1
+sed -i 's/^numberOfRanks: 1/numberOfRanks: 2/' system/decompose.yaml
+( . "$TABLETSIM_DIR/etc/RunFunctions"; runParallel spinUpFlow && runParallel dissolveTablet ) > parallel.out 2>&1 ||
+  { cat parallel.out; tail -20 log.dissolveTablet; fail "the 2-rank run failed"; }
+grep -q "^Ranks *: 2" log.dissolveTablet || fail "dissolveTablet did not run on 2 ranks"
+two=$(spreadOf)
+one=$(tail -n 1 "$(ls -d ../rpm100/postProcessing/particles/*/ | sort -t/ -k4 -g | head -n 1)particles.csv" | cut -d, -f8)
+echo "radial spread after 0.2 s: 2 ranks $two m, 1 rank $one m"
+awk -v a="$two" -v b="$one" 'BEGIN{d = (a - b) / b; if (d < 0) d = -d; print "relative difference", d; exit !(d < 0.02)}' ||
+  fail "2 ranks and 1 differ by more than 2 %"
+echo "coning tutorial: ran in $seconds s, continued, refused bad hand-offs, 2 ranks agree with 1"
