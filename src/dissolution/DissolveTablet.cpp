@@ -72,6 +72,8 @@ std::vector<std::string> setupCommands(const DissolutionSettings& d, const flow:
     // triangles afresh at the next rebuild, and a coupled run calls run every lattice step.
     c.push_back("neigh_modify delay 0 binsize " + num(10 * h.radius));
     const CoupledContact& k = d.contact;
+    // LIGGGHTS refuses E below 5 MPa in SI units unless told the particles are soft on purpose.
+    if (k.youngsModulus < 5e6) c.push_back("soft_particles yes");
     c.push_back("fix mE all property/global youngsModulus peratomtype " + num(k.youngsModulus) + " " +
                 num(k.youngsModulus));
     c.push_back("fix mNu all property/global poissonsRatio peratomtype " + num(k.poissonRatio) + " " +
