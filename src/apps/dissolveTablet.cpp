@@ -18,8 +18,10 @@ int main(int argc, char** argv) {
             "vessel bottom, system/dissolution.yaml particles) and couples them with the flow each lattice step until\n"
             "control.yaml dissolution.endTime of release time; continues from its own latest time folder. Writes\n"
             "<t>/, dissolveTablet.pvd, postProcessing/particles/<t>/ and liggghts/ (LIGGGHTS' input, log, meshes).",
+        .options = {{"anyFlow", "",
+                     "start from a flow that is not developed (benchmarks: a release into it is no dissolution test)"}},
         .needsMpi = true};
     return runApplication(argc, argv, spec, [](Application& app) {
-        dissolution::runDissolveTablet(app.runCase(), MPI_COMM_WORLD, app.dryRun());
+        dissolution::runDissolveTablet(app.runCase(), MPI_COMM_WORLD, app.dryRun(), !app.has("anyFlow"));
     });
 }

@@ -236,7 +236,7 @@ DemStepPlan demStepPlan(const DissolutionSettings& d, double latticeDt, double t
     return plan;
 }
 
-void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun) {
+void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDeveloped) {
     int rank = 0, ranks = 1;
     MPI_Comm_rank(comm, &rank);
     MPI_Comm_size(comm, &ranks);
@@ -265,7 +265,7 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun) {
         if (!info.extra[key]) throw InputError(from->folder.string() + "/time.yaml: no " + std::string(key));
         return std::stod(info.extra[key].as<std::string>());
     };
-    if (!continued && !info.extra["developed"].as<bool>(false))
+    if (requireDeveloped && !continued && !info.extra["developed"].as<bool>(false))
         throw InputError(from->folder.string() +
                          ": the flow there is not developed (time.yaml developed: false): run spinUpFlow on until it "
                          "is (raise spinUp.endTime in system/control.yaml), then dissolveTablet");
@@ -287,7 +287,7 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun) {
         throw InputError(from->folder.string() + ": written with dt = " + exactText(info.dt) +
                          " s, this case has " + exactText(u.dt) +
                          " s: keep fluid.yaml's resolution and latticeTipVelocity");
-    if (setup.fluid.rampTime > 0 && info.time < setup.fluid.rampTime)
+    if (requireDeveloped && setup.fluid.rampTime > 0 && info.time < setup.fluid.rampTime)
         throw InputError(from->folder.string() + ": the paddle is still ramping up (rampTime " +
                          exactText(setup.fluid.rampTime) + " s): run spinUpFlow on");
 

@@ -38,6 +38,7 @@ HeapRegion heapRegion(const HeapSource& h, const UspDimensions& dims);
 // drag kernel (its solid fraction there above the closure's 0.6).
 void checkParticles(const DissolutionSettings& d, const UspDimensions& dims, double dx, const std::string& file);
 
-void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun);
+// requireDeveloped false: any spinUpFlow folder will do (bench/coupledStep times the steps).
+void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDeveloped = true);
 
 } // namespace tabletsim::dissolution
