@@ -22,6 +22,7 @@ add_subdirectory(cases)
 add_subdirectory(lbm)
 add_subdirectory(flow)
 add_subdirectory(coupling)
+add_subdirectory(dissolution)
 add_subdirectory(analysis)
 
 # The GoogleTest executables alone (ctest -L unit runs them): what tests/sanitize.sh builds.

@@ -1,0 +1,3 @@
+tabletsim_test(dissolutionTests
+  SOURCES DissolveTabletTest.cpp
+  DEPENDS tabletsim::dissolution)
