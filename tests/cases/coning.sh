@@ -81,4 +81,10 @@ one=$(tail -n 1 "$(ls -d ../rpm100/postProcessing/particles/*/ | sort -t/ -k4 -g
 echo "radial spread after 0.2 s: 2 ranks $two m, 1 rank $one m"
 awk -v a="$two" -v b="$one" 'BEGIN{d = (a - b) / b; if (d < 0) d = -d; print "relative difference", d; exit !(d < 0.02)}' ||
   fail "2 ranks and 1 differ by more than 2 %"
+# A sitting stopped by maxClockTime ends its log with End too, but is not done: the next Allrun
+# runs it again (it continues from its time folders).
+( . "$TABLETSIM_DIR/etc/RunFunctions"
+  printf 'Time = 1 s\nEnd\n' > log.finished
+  printf 'maxClockTime = 60 s of wall time reached: writing time 1.5 and stopping (a continued run starts there)\nEnd\n' > log.stopped
+  isDone log.finished && ! isDone log.stopped ) || fail "isDone does not tell a stopped sitting from a finished run"
 echo "coning tutorial: ran in $seconds s, continued, refused bad hand-offs, 2 ranks agree with 1"
