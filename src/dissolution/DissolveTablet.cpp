@@ -526,7 +526,7 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
         written.step = loop.step();
         written.application = "dissolveTablet";
         written.input = folderName;
-        written.extra["developed"] = true;
+        written.extra["developed"] = info.extra["developed"].as<bool>(false); // the flow's, as it started (-anyFlow: maybe not)
         written.extra["releaseTime"] = exactText(release);
         written.extra["insertionTime"] = exactText(insertion);
         written.extra["releaseMeanRadius"] = exactText(releaseMean);
