@@ -532,10 +532,11 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
         written.extra["releaseMeanRadius"] = exactText(releaseMean);
         written.extra["demTimeStep"] = exactText(plan.dt);
         written.extra["demSubSteps"] = plan.subSteps;
+        dem::Particles now; // as written (complete on rank 0)
         const fs::path done = flow::writeFlowTime(
             c, setup, *flow, pvd, written, angle, comm, [&](const fs::path& folder, YAML::Node& extra) {
                 lig.execute("write_restart " + (folder / "liggghts.restart").string());
-                const dem::Particles now = lig.gather();
+                now = lig.gather();
                 if (rank == 0) {
                     std::vector<double> radius = now.radius, force(3 * now.size(), 0.0);
                     std::vector<std::int32_t> mode(now.size(), 0);
@@ -559,7 +560,6 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
             });
         if (rank == 0) {
             pvd.add(insertion + release, done / "particles.vtp", 2);
-            const dem::Particles now = lig.gatherAll();
             std::vector<double> count(std::size_t(std::ceil(setup.dims.vesselRadius() / histogramBin)), 0.0);
             for (std::size_t i = 0; i < now.size(); ++i)
                 count[std::min(count.size() - 1, std::size_t(radial(now, i) / histogramBin))] += 1;
@@ -573,8 +573,6 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
               << s.meanRadial * 1e3 << " mm (spread " << s.radialSpread * 1e3 << " mm, change "
               << (s.meanRadial - releaseMean) * 1e3 << " mm), " << 100 * s.nearAxis << " % within "
               << nearAxis * 1e3 << " mm\n";
-        } else {
-            lig.gatherAll(); // collective
         }
     }
     const double total = tFlow + tMap + tDem + tExchange;
