@@ -99,7 +99,7 @@ std::vector<Particle> randomBed(double n, int count, double radius, std::uint64_
 namespace {
 
 template <class T>
-BedDrag run(int n, const std::vector<Particle>& spheres, const BedFlow& s) {
+BedDrag run(int n, const std::vector<Particle>& spheres, const BedFlow& s, const std::vector<Body>& bodies) {
     lbm::FlowField<T> f({n, n, n});
     const double volume = double(n) * n * n, nu = (s.tau - 0.5) / 3;
     {
@@ -124,7 +124,7 @@ BedDrag run(int n, const std::vector<Particle>& spheres, const BedFlow& s) {
     // What the body force puts into the lattice each step: Σ (1 − B) g (the kernel's share).
     double input = volume * p.force[0];
     if (resolved) {
-        overlay.apply(spheres, fraction, flags, {});
+        overlay.apply(spheres, fraction, flags, {}, bodies);
         solid.fraction = fraction.data();
         solid = overlay.solid(solid);
         r.solidFraction = overlay.coveredVolume() / volume;
@@ -170,8 +170,9 @@ BedDrag run(int n, const std::vector<Particle>& spheres, const BedFlow& s) {
 
 } // namespace
 
-BedDrag bedDrag(int n, const std::vector<Particle>& spheres, const BedFlow& flow) {
-    return flow.singlePrecision ? run<float>(n, spheres, flow) : run<double>(n, spheres, flow);
+BedDrag bedDrag(int n, const std::vector<Particle>& spheres, const BedFlow& flow, const std::vector<Body>& bodies) {
+    if (!bodies.empty() && flow.kernelHalfWidth > 0) throw Error("bedDrag: bodies are resolved only");
+    return flow.singlePrecision ? run<float>(n, spheres, flow, bodies) : run<double>(n, spheres, flow, bodies);
 }
 
 RandomArrayDrag randomArrayDrag(const RandomArrayCase& c) {

@@ -39,7 +39,9 @@ struct BedDrag {
 // Runs until force/superficial changes by less than 1e-5 of itself over 200 steps; throws
 // Error when that takes more than 4e5 steps. The mean flow settles over the box's mass over the bed's drag coefficient; the
 // ratio with the mean velocity of the moment is steady long before.
-BedDrag bedDrag(int n, const std::vector<Particle>& spheres, const BedFlow& flow);
+// Bodies: the shapes of spheres with body >= 0 (resolved only); `force` is then the total drag
+// over spheres.size().
+BedDrag bedDrag(int n, const std::vector<Particle>& spheres, const BedFlow& flow, const std::vector<Body>& bodies = {});
 
 // A random array against Beetstra, van der Hoef & Kuipers (2007; DragClosure.h), whose fit to
 // lattice-Boltzmann random arrays is the closure the unresolved coupling uses: the spheres of
