@@ -20,7 +20,8 @@ coupling:                     # particles in the flow (docs/validation.md, "Part
   kernelHalfWidth: 1.5        # cells: where an unresolved particle reads the liquid and pushes it (at least 1; widened to its diameter if larger)
   demSubSteps: 2              # DEM steps per coupling step, at least 2 (the impulse then arrives within the step)
 particles:                    # what dissolveTablet puts into the developed flow at release (t = 0)
-  source: heap                # heap: equal spheres settled on the vessel bottom (the seed's coning study)
+  source: heap                # heap: equal spheres settled on the vessel bottom (the seed's coning study);
+                              # tablet: a compaction case's ejected tablet set down on the vessel bottom
   heap:
     count: 1000
     radius: 0.5e-3            # m (seed Table 2.1)
@@ -29,6 +30,11 @@ particles:                    # what dissolveTablet puts into the developed flow
     seed: 1                   # packing seed: another one, another heap
     settledVelocity: 2.0e-3   # m/s: settled without flow until every particle is slower
     settleTime: 1.0           # s of DEM time at most
+  tablet:                     # case: the compaction case (relative to this case), its latest compaction/<t>/
+    position: [0, 0]          # m, the tablet's axis from the vessel's (x, y)
+    tilt: 0                   # degrees of its axis from the vertical, about x (0: flat, as the USP drops it)
+    settledVelocity: 2.0e-3   # m/s: settled on the bottom without flow until every particle is slower
+    settleTime: 0.1           # s of DEM time at most (at the compaction's DEM step)
 contact:                      # the coupled stage's Hertz contacts (seed Table 2.1)
   youngsModulus: 6.13e6       # Pa
   poissonsRatio: 0.225

@@ -1,4 +1,4 @@
 # Dissolution settings and the coupled run (dissolveTablet): the flow, LIGGGHTS and the coupling together.
 tabletsim_library(dissolution
-  SOURCES DissolutionSettings.cpp DissolveTablet.cpp
+  SOURCES DissolutionSettings.cpp TabletSource.cpp DissolveTablet.cpp
   DEPENDS tabletsim::core tabletsim::flow tabletsim::coupling tabletsim::dem)

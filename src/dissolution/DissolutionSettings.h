@@ -3,6 +3,8 @@
 // disintegrants, and how wetting weakens the bonds of the compact.
 #include "core/Dict.h"
 
+#include <array>
+#include <filesystem>
 #include <string>
 
 namespace tabletsim::dissolution {
@@ -17,6 +19,17 @@ struct HeapSource {
     long long seed = 0;
     double settledVelocity = 0;     // m/s: settled when every particle is slower
     double settleTime = 0;          // s of DEM time at most
+};
+
+// particles.tablet: the ejected tablet of a compaction case (its latest compaction/<t>/, with
+// its bonds) set down flat on the vessel bottom, `position` off the axis, tilted about x, and
+// settled there without flow (the bowl leaves a gap under a flat tablet's rim).
+struct TabletSource {
+    std::filesystem::path compactionCase; // as written: relative to the case
+    std::array<double, 2> position{0, 0}; // m, of its axis from the vessel's
+    double tilt = 0;                      // degrees, of its axis from the vertical
+    double settledVelocity = 0;           // m/s
+    double settleTime = 0;                // s of DEM time at most
 };
 
 // contact: the coupled stage's Hertz contacts between particles and with vessel and paddle
@@ -41,7 +54,9 @@ struct DissolutionSettings {
     std::string drag;
     double kernelHalfWidth = 1.5;
     long long demSubSteps = 2;
+    std::string source; // heap | tablet
     HeapSource heap;
+    TabletSource tablet;
     CoupledContact contact;
 };
 

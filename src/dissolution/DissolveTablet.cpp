@@ -6,8 +6,11 @@
 #include "core/NumberText.h"
 #include "core/TimeLoop.h"
 #include "core/TimeName.h"
+#include "TabletSource.h"
+#include "coupling/BondedBody.h"
 #include "coupling/FluidLoads.h"
 #include "coupling/InnerInertia.h"
+#include "dem/BondNetwork.h"
 #include "dem/Compaction.h"
 #include "dem/Liggghts.h"
 #include "flow/SpinUp.h"
@@ -17,6 +20,7 @@
 #include "io/TimeFolder.h"
 #include "io/VtkWriters.h"
 
+#include <atom.h>
 #include <fix_mesh_surface.h>
 #include <lammps.h>
 #include <modify.h>
@@ -111,13 +115,73 @@ std::vector<std::string> setupCommands(const DissolutionSettings& d, const flow:
 // start's step: a continued run makes them afresh from the meshes at their present place rather
 // than restoring a moved mesh from the restart (its particle–wall contact history restarts).
 // curvature_tolerant: the facets of shaft and bowl meet at angles under LIGGGHTS' default check.
-std::vector<std::string> wallCommands(const fs::path& dir, const std::string& id) {
+// The walls' LIGGGHTS atom type and wall/gran model (the heap's Hertz, or a tablet's compaction law).
+struct WallContact {
+    int type = wallType;
+    std::string model = "model hertz tangential history rolling_friction cdt", settings;
+};
+std::vector<std::string> wallCommands(const fs::path& dir, const std::string& id, const WallContact& w) {
     return {"fix vessel" + id + " all mesh/surface file " + (dir / "vessel.stl").string() + " type " +
-                std::to_string(wallType) + " curvature_tolerant yes",
+                std::to_string(w.type) + " curvature_tolerant yes",
             "fix paddle" + id + " all mesh/surface file " + (dir / ("paddle" + id + ".stl")).string() + " type " +
-                std::to_string(wallType) + " curvature_tolerant yes",
-            "fix walls" + id + " all wall/gran model hertz tangential history rolling_friction cdt mesh n_meshes 2 "
-                              "meshes vessel" + id + " paddle" + id};
+                std::to_string(w.type) + " curvature_tolerant yes",
+            "fix walls" + id + " all wall/gran " + w.model + " mesh n_meshes 2 meshes vessel" + id + " paddle" + id +
+                w.settings};
+}
+
+// The tablet's LIGGGHTS: its particles from `data` (a fresh run) or the coupled run's restart,
+// the compaction's contact law and the bonds' fixes, gravity, the liquid's loads.
+std::vector<std::string> tabletCommands(const CompactedTablet& t, double dt, const fs::path& data,
+                                        const fs::path& restart, const std::vector<std::string>& contactProperties) {
+    const dem::CompactionPlan& plan = t.dem.plan;
+    std::vector<std::string> c{"atom_style granular", "atom_modify map array",      "boundary f f f",
+                               "newton off",          "communicate single vel yes", "units si"};
+    c.push_back(restart.empty() ? "read_data " + data.string() : "read_restart " + restart.string());
+    c.push_back("neighbor " + num(plan.minRadius) + " bin");
+    c.push_back("neigh_modify delay 0 binsize " + num(10 * plan.maxRadius)); // as the heap's (setupCommands)
+    c.insert(c.end(), contactProperties.begin(), contactProperties.end());
+    c.push_back("timestep " + num(dt));
+    c.push_back("fix gravity all gravity " + num(gravity) + " vector 0.0 0.0 -1.0");
+    for (const auto& cmd : dem::BondNetwork::commands()) c.push_back(cmd);
+    for (const auto& cmd : coupling::FluidLoads::commands()) c.push_back(cmd);
+    c.push_back("fix integrate all nve/sphere");
+    c.push_back("thermo_style custom step atoms ke");
+    c.push_back("thermo_modify lost ignore norm no");
+    c.push_back("thermo 100000");
+    return c;
+}
+
+// The compacted tablet's particles (its LIGGGHTS restart read in a LIGGGHTS of their own).
+dem::Particles tabletParticles(const CompactedTablet& t, MPI_Comm comm, const fs::path& log) {
+    dem::Liggghts reader(comm, log);
+    reader.commands({"atom_style granular", "atom_modify map array", "boundary f f f", "newton off",
+                     "communicate single vel yes", "units si",
+                     "read_restart " + (t.folder / "liggghts.restart").string()});
+    return reader.gatherAll();
+}
+
+// The particles at `x` as a LIGGGHTS data file in the vessel's box (at rest).
+void writeTabletData(const fs::path& file, const dem::Particles& p, const std::vector<double>& x, int types,
+                     double halfWidth, double bottom, double top) {
+    std::ofstream out(file);
+    out << std::setprecision(17) << "LIGGGHTS data file: the compacted tablet set down in the vessel (tabletsim)\n\n"
+        << p.size() << " atoms\n" << types << " atom types\n\n"
+        << -halfWidth << " " << halfWidth << " xlo xhi\n" << -halfWidth << " " << halfWidth << " ylo yhi\n"
+        << bottom << " " << top << " zlo zhi\n\nAtoms\n\n";
+    for (std::size_t i = 0; i < p.size(); ++i) // id type diameter density x y z
+        out << p.tag[i] << " " << p.type[i] << " " << 2 * p.radius[i] << " " << p.mass[i] / sphereVolume(p.radius[i])
+            << " " << x[3 * i] << " " << x[3 * i + 1] << " " << x[3 * i + 2] << "\n";
+    if (!out) throw Error("cannot write " + file.string());
+}
+
+// The DEM step of a tablet's coupled run: the compaction's (its contacts and bonds are what the
+// press made), at least coupling.demSubSteps a lattice step.
+DemStepPlan tabletStepPlan(const DissolutionSettings& d, const CompactedTablet& t, double latticeDt) {
+    DemStepPlan plan;
+    plan.contact = t.dem.plan.contact;
+    plan.subSteps = std::max<long long>(d.demSubSteps, (long long)std::ceil(latticeDt / t.dem.plan.timeStep * (1 - 1e-12)));
+    plan.dt = latticeDt / double(plan.subSteps);
+    return plan;
 }
 
 // Where a paddle mesh points (rad, modulo π): the principal axis of its element centres in the
@@ -277,10 +341,14 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
         throw InputError(from->folder.string() + ": the paddle is still ramping up (rampTime " +
                          exactText(setup.fluid.rampTime) + " s): run spinUpFlow on");
 
-    checkParticles(d, setup.dims, c.system("dissolution").string());
-    const DemStepPlan plan = demStepPlan(d, u.dt, u.tipSpeed);
+    const std::string dissolutionFile = c.system("dissolution").string();
+    const bool fromTablet = d.source == "tablet";
+    std::optional<CompactedTablet> tablet;
+    if (fromTablet) tablet = findCompactedTablet(c, d.tablet, dissolutionFile);
+    else checkParticles(d, setup.dims, dissolutionFile);
+    const DemStepPlan plan = fromTablet ? tabletStepPlan(d, *tablet, u.dt) : demStepPlan(d, u.dt, u.tipSpeed);
     const HeapSource& h = d.heap;
-    const bool resolvedMode = resolved(d, 2 * h.radius, u.dx);
+    const bool resolvedMode = !fromTablet && resolved(d, 2 * h.radius, u.dx);
     const double flowStart = info.time;
     const double insertion = continued ? number("insertionTime") : flowStart;
     const double releaseStart = flowStart - insertion;
@@ -288,16 +356,25 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
     const double omega = flow::paddleOmega(setup.fluid, flowStart);
     o << std::setprecision(5) << "Flow: " << folderName << " (" << info.application << ", " << setup.fluid.rpm
       << " rpm), dx = " << u.dx * 1e3 << " mm, dt = " << u.dt << " s, " << setup.fluid.collision
-      << (setup.fluid.les ? " + Smagorinsky" : "") << "\n"
-      << "Particles: " << h.count << " spheres of d = " << 2e3 * h.radius << " mm (" << 2 * h.radius / u.dx
-      << " cells), " << h.density << " kg/m^3: "
-      << (resolvedMode ? "resolved (PSM)"
-                       : "unresolved (" + d.drag + " drag over a kernel of half-width max(" +
-                                 exactText(d.kernelHalfWidth) + ", d) cells)")
-      << ", resolved from " << d.resolvedDiameter << " cells across\n"
-      << "DEM: E = " << d.contact.youngsModulus << " Pa; " << plan.contact.branch << ", contact time "
-      << plan.contact.seconds << " s; " << plan.subSteps << " steps of " << plan.dt << " s per lattice step ("
-      << plan.contact.seconds / plan.dt << " per contact)\n";
+      << (setup.fluid.les ? " + Smagorinsky" : "") << "\n";
+    if (fromTablet)
+        o << "Particles: the tablet of " << tablet->folder.string() << ": " << tablet->particles << " particles, "
+          << tablet->diameter * 1e3 << " mm across (" << tablet->diameter / u.dx << " cells), " << tablet->height * 1e3
+          << " mm thick, mapped as one body while its bonds hold (" << tablet->dem.dem.bonds.type
+          << " bonds), set down at (" << d.tablet.position[0] * 1e3 << ", " << d.tablet.position[1] * 1e3
+          << ") mm, tilted " << d.tablet.tilt << " deg\n"
+          << "DEM: the compaction's contacts (" << tablet->dem.dem.contact.type << "), contact time "
+          << plan.contact.seconds << " s; " << plan.subSteps << " steps of " << plan.dt << " s per lattice step\n";
+    else
+        o << "Particles: " << h.count << " spheres of d = " << 2e3 * h.radius << " mm (" << 2 * h.radius / u.dx
+          << " cells), " << h.density << " kg/m^3: "
+          << (resolvedMode ? "resolved (PSM)"
+                           : "unresolved (" + d.drag + " drag over a kernel of half-width max(" +
+                                     exactText(d.kernelHalfWidth) + ", d) cells)")
+          << ", resolved from " << d.resolvedDiameter << " cells across\n"
+          << "DEM: E = " << d.contact.youngsModulus << " Pa; " << plan.contact.branch << ", contact time "
+          << plan.contact.seconds << " s; " << plan.subSteps << " steps of " << plan.dt << " s per lattice step ("
+          << plan.contact.seconds / plan.dt << " per contact)\n";
     if (continued)
         o << "Continuing from time " << folderName << " (release time " << releaseStart << " s, particles inserted at "
           << insertion << " s of the flow)\n";
@@ -338,15 +415,81 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
     MPI_Barrier(comm);
     dem::Liggghts lig(comm, work / ("log.liggghts." + timeName(flowStart)));
     const fs::path restart = continued ? from->folder / "liggghts.restart" : fs::path();
-    lig.commands(setupCommands(d, setup, plan, top, restart));
-    lig.commands(wallCommands(work, wallId));
+    WallContact walls;
+    std::unique_ptr<dem::BondNetwork> bonds;
+    // The tablet's axis: tilted about x from the vertical.
+    const double tilt = d.tablet.tilt * std::numbers::pi / 180;
+    std::array<double, 3> tabletAxis{0, -std::sin(tilt), std::cos(tilt)};
+    if (fromTablet) {
+        fs::path data;
+        if (!continued) {
+            // Turned by the tilt about its centre of mass, moved over `position` and lowered onto
+            // the bowl with a tenth of the smallest radius to spare.
+            const dem::Particles all = tabletParticles(*tablet, comm, work / "log.liggghts.tablet");
+            double centre[3] = {0, 0, 0}, mass = 0;
+            for (std::size_t i = 0; i < all.size(); ++i) {
+                for (std::size_t k = 0; k < 3; ++k) centre[k] += all.mass[i] * all.x[3 * i + k];
+                mass += all.mass[i];
+            }
+            for (double& v : centre) v /= mass;
+            std::vector<double> placed(all.x.size());
+            for (std::size_t i = 0; i < all.size(); ++i) {
+                const double y = all.x[3 * i + 1] - centre[1], z = all.x[3 * i + 2] - centre[2];
+                placed[3 * i] = all.x[3 * i] - centre[0] + d.tablet.position[0];
+                placed[3 * i + 1] = std::cos(tilt) * y - std::sin(tilt) * z + d.tablet.position[1];
+                placed[3 * i + 2] = std::sin(tilt) * y + std::cos(tilt) * z;
+            }
+            const double lift = liftOntoBowl(placed, all.radius, setup.dims, 0.1 * tablet->dem.plan.minRadius,
+                                             dissolutionFile);
+            for (std::size_t i = 0; i < all.size(); ++i) placed[3 * i + 2] += lift;
+            data = work / "tablet.data";
+            const dem::CompactionPlan& cp = tablet->dem.plan;
+            if (rank == 0)
+                writeTabletData(data, all, placed, std::max(cp.dieWallType, cp.punchType),
+                                setup.dims.vesselRadius() + 4 * cp.maxRadius, -4 * cp.maxRadius, top + 4 * cp.maxRadius);
+            MPI_Barrier(comm);
+        }
+        const dem::ContactCommands contact = dem::contactCommands(tablet->dem.plan, tablet->dem.dem, tablet->dem.compression);
+        walls = {tablet->dem.plan.dieWallType, contact.model, contact.settings};
+        lig.commands(tabletCommands(*tablet, plan.dt, data, restart, contact.properties));
+        bonds = std::make_unique<dem::BondNetwork>(tablet->dem.dem.bonds, comm);
+        bonds->attach(lig);
+        bonds->read((continued ? from->folder : tablet->folder) / "bonds.state");
+    } else {
+        lig.commands(setupCommands(d, setup, plan, top, restart));
+    }
+    lig.commands(wallCommands(work, wallId, walls));
     coupling::FluidLoads loads;
     loads.attach(lig);
     loads.setBuoyancy(setup.fluid.density, {0, 0, -gravity});
     const std::string turn = "fix turn" + wallId + " all move/mesh mesh paddle" + wallId +
                              " rotate origin 0. 0. 0. axis 0. 0. 1. period " + num(2 * std::numbers::pi / omega);
     double releaseMean = 0; // mean distance from the axis at release
+    // Settle in the still liquid: gravity less buoyancy against Stokes drag (the lattice is not
+    // stepped: the flow's clock stands until release).
+    const auto settle = [&](double radius, double settledVelocity, double settleTime, const std::string& key) {
+        const double stokes = 3 * std::numbers::pi * setup.fluid.density * setup.fluid.kinematicViscosity * 2 * radius;
+        lig.execute("fix settleDrag all viscous " + num(stokes));
+        const long long chunk = std::max<long long>(1, std::llround(0.01 / plan.dt));
+        double settled = 0, speed = 0;
+        do {
+            lig.run(chunk);
+            settled += double(chunk) * plan.dt;
+            speed = lig.maxSpeed();
+        } while (speed > settledVelocity && settled < settleTime);
+        lig.execute("unfix settleDrag");
+        if (speed > settledVelocity)
+            Log::warning("the " + std::string(fromTablet ? "tablet" : "heap") + " did not settle within " + key +
+                         " = " + exactText(settleTime) + " s (fastest particle " + exactText(speed) +
+                         " m/s): released as it is");
+        return std::pair{settled, speed};
+    };
     if (continued) {
+        if (fromTablet) {
+            const YAML::Node a = info.extra["tabletAxis"];
+            if (!a || a.size() != 3) throw InputError(from->folder.string() + "/time.yaml: no tabletAxis");
+            for (std::size_t k = 0; k < 3; ++k) tabletAxis[k] = std::stod(a[k].as<std::string>());
+        }
         lig.commands({turn});
         lig.screenOn(true);
         lig.run(0, true);
@@ -359,30 +502,35 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
             throw Error("the LIGGGHTS restart of " + folderName + " does not give the particle state written there");
         releaseMean = number("releaseMeanRadius");
         o << "Particle state identical to the one written (" << lig.particleCount() << " particles)\n";
+    } else if (fromTablet) {
+        // Set down at rest (tablet.data); its bonds take the state they are in as their rest
+        // state (as after ejection), then it settles.
+        lig.screenOn(true);
+        lig.run(0, true);
+        lig.screenOn(false);
+        bonds->relax(lig.gatherAll());
+        const auto [settled, speed] = settle(tablet->dem.plan.minRadius, d.tablet.settledVelocity,
+                                             d.tablet.settleTime, "particles.tablet.settleTime");
+        bonds->gatherState();
+        const dem::Particles all = lig.gatherAll();
+        const HeapStats st = heapStats(all);
+        releaseMean = st.meanRadial;
+        double lowest = 1e300;
+        for (std::size_t i = 0; i < all.size(); ++i) lowest = std::min(lowest, all.x[3 * i + 2] - all.radius[i]);
+        o << "Tablet set down and settled in " << settled << " s of DEM time: centre height " << st.meanHeight * 1e3
+          << " mm, lowest surface " << lowest * 1e3 << " mm, " << bonds->counts().intact << " bonds intact ("
+          << bonds->counts().broken << " broken); fastest " << speed << " m/s\n";
+        lig.commands({turn});
+        lig.run(0, true);
     } else {
-        // Insert, then settle in the still liquid: gravity less buoyancy against Stokes drag
-        // (the lattice is not stepped: the flow's clock stands until release).
         lig.screenOn(true);
         lig.run(1, true);
         lig.screenOn(false);
         if (lig.particleCount() != h.count)
-            throw InputError(c.system("dissolution").string() + ": particles.heap.count " + std::to_string(h.count) +
-                             ": LIGGGHTS inserted " +
-                             std::to_string(lig.particleCount()) + " of " + std::to_string(h.count) +
-                             " particles: raise particles.heap.spreadRadius or lower count");
-        const double stokes = 3 * std::numbers::pi * setup.fluid.density * setup.fluid.kinematicViscosity * 2 * h.radius;
-        lig.execute("fix settleDrag all viscous " + num(stokes));
-        const long long chunk = std::max<long long>(1, std::llround(0.01 / plan.dt));
-        double settled = 0, speed = 0;
-        do {
-            lig.run(chunk);
-            settled += double(chunk) * plan.dt;
-            speed = lig.maxSpeed();
-        } while (speed > h.settledVelocity && settled < h.settleTime);
-        lig.execute("unfix settleDrag");
-        if (speed > h.settledVelocity)
-            Log::warning("the heap did not settle within particles.heap.settleTime = " + exactText(h.settleTime) +
-                         " s (fastest particle " + exactText(speed) + " m/s): released as it is");
+            throw InputError(dissolutionFile + ": particles.heap.count " + std::to_string(h.count) +
+                             ": LIGGGHTS inserted " + std::to_string(lig.particleCount()) + " of " +
+                             std::to_string(h.count) + " particles: raise particles.heap.spreadRadius or lower count");
+        const auto [settled, speed] = settle(h.radius, h.settledVelocity, h.settleTime, "particles.heap.settleTime");
         const dem::Particles all = lig.gatherAll();
         const HeapStats s = heapStats(all);
         releaseMean = s.meanRadial;
@@ -391,6 +539,15 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
           << " mm), " << 100 * s.nearAxis << " % within " << nearAxis * 1e3 << " mm; fastest " << speed << " m/s\n";
         lig.commands({turn});
         lig.run(0, true); // a moving mesh needs LIGGGHTS' set-up before its first step
+    }
+    // The tablet as the fluid sees it: one body of every particle (the bonds hold it).
+    std::unique_ptr<coupling::BondedBody> body;
+    if (fromTablet) {
+        const dem::Particles all = lig.gatherAll();
+        body = std::make_unique<coupling::BondedBody>(all, std::vector<char>(all.size(), 1), tabletAxis);
+        o << "The tablet as one body: " << body->members() << " particles, envelope " << 2e3 * body->envelopeRadius()
+          << " mm across (" << 2 * body->envelopeRadius() / u.dx << " cells), " << body->envelopeHeight() * 1e3
+          << " mm thick\n";
     }
     // The paddle LIGGGHTS turns must stand where the lattice's does: checked at every write.
     const TriangleMesh unturned = fs::exists(ownPaddle) ? setup.paddle : paddleMesh(coarse);
@@ -433,6 +590,7 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
     std::vector<flow::FlowParticle> inFlow;
     std::vector<std::array<double, 3>> forces, torques;
     std::vector<bool> isResolved;
+    std::vector<flow::FlowBody> bodies;
     double fluidForceZ = 0;
     long long resolvedCount = -1;
     // Wall time of the coupled step's parts (s): lattice, particle mapping, DEM, exchange.
@@ -468,9 +626,11 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
                 p.spin[std::size_t(a)] = all.omega[3 * i + std::size_t(a)];
             }
             p.radius = all.radius[i];
-            p.resolved = isResolved[i] = resolved(d, 2 * p.radius, u.dx);
+            p.body = body && body->isMember(all.tag[i]) ? 0 : -1;
+            p.resolved = isResolved[i] = p.body >= 0 || resolved(d, 2 * p.radius, u.dx);
             nowResolved += p.resolved;
         }
+        if (body) bodies = {body->motion(all)};
         if (nowResolved != resolvedCount) {
             o << "t = " << release << " s: " << nowResolved << " particles resolved, " << n - std::size_t(nowResolved)
               << " unresolved\n";
@@ -478,7 +638,7 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
         }
         tExchange += since(t0);
         t0 = Clock::now();
-        flow->setParticles(inFlow, d.kernelHalfWidth);
+        flow->setParticles(inFlow, d.kernelHalfWidth, bodies);
         tMap += since(t0);
         t0 = Clock::now();
         flow->step(angle, omega);
@@ -488,13 +648,21 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
         const std::vector<flow::FlowParticleLoad> fluid = flow->particleLoads();
         forces.resize(n);
         torques.resize(n);
-        fluidForceZ = 0;
         for (std::size_t i = 0; i < n; ++i) {
             forces[i] = fluid[i].force;
             torques[i] = fluid[i].torque;
-            fluidForceZ += forces[i][2];
         }
-        inner.correct(all, setup.fluid.density, u.dt, forces, torques, &isResolved);
+        // The liquid carried inside: per free resolved sphere, and for the body as a whole.
+        std::vector<bool> ownInertia = isResolved;
+        for (std::size_t i = 0; i < n; ++i) ownInertia[i] = ownInertia[i] && inFlow[i].body < 0;
+        inner.correct(all, setup.fluid.density, u.dt, forces, torques, &ownInertia);
+        if (body) {
+            std::array<double, 3> F = fluid[n].force, T = fluid[n].torque;
+            body->innerInertia(setup.fluid.density, u.dt, F, T);
+            body->shareOut(F, T, all, forces);
+        }
+        fluidForceZ = 0;
+        for (std::size_t i = 0; i < n; ++i) fluidForceZ += forces[i][2];
         loads.set(all.tag, forces, torques);
         tExchange += since(t0);
         t0 = Clock::now();
@@ -522,6 +690,10 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
         const fs::path done = flow::writeFlowTime(
             c, setup, *flow, pvd, written, angle, comm, [&](const fs::path& folder, YAML::Node& extra) {
                 lig.execute("write_restart " + (folder / "liggghts.restart").string());
+                if (bonds) {
+                    bonds->gatherState();
+                    bonds->write(folder / "bonds.state");
+                }
                 now = lig.gather();
                 if (rank == 0) {
                     std::vector<double> radius = now.radius, force(3 * now.size(), 0.0);
@@ -529,7 +701,7 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
                     // The fluid's load of the last step, by tag (gatherAll's order is by tag too).
                     for (std::size_t i = 0; i < now.size() && i < n; ++i) {
                         for (int a = 0; a < 3; ++a) force[3 * i + std::size_t(a)] = forces[i][std::size_t(a)];
-                        mode[i] = isResolved[i] ? 1 : 0;
+                        mode[i] = inFlow[i].body >= 0 ? 2 : isResolved[i] ? 1 : 0;
                     }
                     const std::vector<io::PointArray> arrays{
                         {"radius [m]", 1, std::span<const double>(radius)},
@@ -537,11 +709,18 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
                         {"id [-]", 1, std::span<const std::int32_t>(now.tag)},
                         {"velocity [m/s]", 3, std::span<const double>(now.v)},
                         {"fluidForce [N]", 3, std::span<const double>(force)},
-                        {"resolved [-]", 1, std::span<const std::int32_t>(mode)}};
+                        {"coupling [-]", 1, std::span<const std::int32_t>(mode)}}; // 0 unresolved, 1 resolved, 2 in the body
                     io::writeParticles(folder / "particles.vtp", now.x, arrays);
                     extra["particleHash"] = dem::particleHash(now);
                     extra["particles"] = (long long)now.size();
+                    if (body) {
+                        const auto& axis = bodies.at(0).axis;
+                        for (double a : axis) extra["tabletAxis"].push_back(exactText(a));
+                        extra["bondsIntact"] = bonds->counts().intact;
+                        extra["bondsBroken"] = bonds->counts().broken;
+                    }
                 }
+                if (bonds) return std::vector<std::string>{"liggghts.restart", "bonds.state"};
                 return std::vector<std::string>{"liggghts.restart"};
             });
         if (rank == 0) {

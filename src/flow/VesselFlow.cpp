@@ -65,7 +65,7 @@ public:
         lbm::SolidField solid = solidField(omega * setup_.units.dt);
         const bool withParticles = !particles_.empty();
         if (withParticles) { // over the paddle where it is now; taken off again after the step
-            overlay_->apply(particles_, fraction_, flags_, solid.spin);
+            overlay_->apply(particles_, fraction_, flags_, solid.spin, bodies_);
             solid = overlay_->solid(solid);
             particleLoads_ = overlay_->loads(field_, solid, params_);
         }
@@ -107,9 +107,24 @@ public:
         }
         if (withParticles) overlay_->remove(fraction_, flags_);
     }
-    void setParticles(const std::vector<FlowParticle>& particles, double kernelHalfWidth) override {
+    void setParticles(const std::vector<FlowParticle>& particles, double kernelHalfWidth,
+                      const std::vector<FlowBody>& bodies) override {
         const double dx = local_.dx, dt = setup_.units.dt;
         particles_.clear();
+        bodies_.clear();
+        for (const FlowBody& b : bodies) {
+            coupling::Body q = b;
+            for (int a = 0; a < 3; ++a) {
+                q.centre[a] = (b.centre[a] - local_.origin[a]) / dx;
+                q.envelopeCentre[a] = (b.envelopeCentre[a] - local_.origin[a]) / dx;
+                q.velocity[a] = b.velocity[a] * dt / dx;
+                q.spin[a] = b.spin[a] * dt;
+            }
+            q.envelopeRadius = b.envelopeRadius / dx;
+            q.halfHeight = b.halfHeight / dx;
+            q.gap = b.gap / dx;
+            bodies_.push_back(q);
+        }
         unresolved_.clear();
         order_.clear();
         for (const FlowParticle& p : particles) {
@@ -120,20 +135,24 @@ public:
                 q.spin[a] = p.spin[a] * dt;
             }
             q.radius = p.radius / dx;
+            q.body = p.body;
+            if (p.body >= int(bodies.size()) || (p.body >= 0 && !p.resolved))
+                throw Error("setParticles: a particle of body " + std::to_string(p.body) + " of " +
+                            std::to_string(bodies.size()) + (p.resolved ? "" : ", unresolved"));
             auto& list = p.resolved ? particles_ : unresolved_;
             order_.push_back({p.resolved, list.size()});
             list.push_back(q);
         }
         // The per-cell arrays (16 bytes a cell for the overlay, 16 for the unresolved) only once
         // there are particles of that kind.
-        if (!particles_.empty() && !overlay_)
+        if ((!particles_.empty() || !bodies_.empty()) && !overlay_)
             overlay_ = std::make_unique<coupling::ParticleOverlay>(local_.n, std::array<bool, 3>{false, false, false});
         if (!unresolved_.empty() && (!unresolvedCoupling_ || kernelHalfWidth != kernelHalfWidth_)) {
             unresolvedCoupling_ = std::make_unique<coupling::UnresolvedCoupling>(
                 local_.n, std::array<bool, 3>{false, false, false}, kernelHalfWidth, comm_);
             kernelHalfWidth_ = kernelHalfWidth;
         }
-        particleLoads_.assign(particles_.size(), {});
+        particleLoads_.assign(particles_.size() + bodies_.size(), {});
         unresolvedLoads_.assign(unresolved_.size(), {});
     }
     std::vector<FlowParticleLoad> particleLoads() const override {
@@ -148,7 +167,7 @@ public:
         MPI_Allreduce(mine.data(), all.data(), int(mine.size()), MPI_DOUBLE, MPI_SUM, comm_);
         // Lattice force (mass · cell / step²) → N: ρ_f dx⁴/dt²; torque one dx more.
         const double force = torqueUnit() / setup_.units.dx;
-        std::vector<FlowParticleLoad> loads(order_.size());
+        std::vector<FlowParticleLoad> loads(order_.size() + bodies_.size());
         for (std::size_t k = 0; k < order_.size(); ++k) {
             const auto [resolved, i] = order_[k];
             for (int a = 0; a < 3; ++a) {
@@ -156,6 +175,12 @@ public:
                 loads[k].torque[a] = resolved ? all[6 * i + 3 + a] * torqueUnit() : 0.0;
             }
         }
+        for (std::size_t b = 0; b < bodies_.size(); ++b) // after the resolved particles in particleLoads_
+            for (int a = 0; a < 3; ++a) {
+                const std::size_t i = particles_.size() + b;
+                loads[order_.size() + b].force[a] = all[6 * i + a] * force;
+                loads[order_.size() + b].torque[a] = all[6 * i + 3 + a] * torqueUnit();
+            }
         return loads;
     }
     void placePaddle(double angle) override { paddle_.place(angle, fraction_, flags_); }
@@ -528,6 +553,7 @@ private:
     std::vector<std::size_t> wallPartial_, wallCovered_, surfaceCovered_; // classifyWalls()
     std::unique_ptr<coupling::ParticleOverlay> overlay_;
     std::vector<coupling::Particle> particles_;          // resolved; lattice units, this rank's box
+    std::vector<coupling::Body> bodies_;                 // the same
     std::vector<coupling::ParticleLoad> particleLoads_;  // this rank's layers, the last step
     std::unique_ptr<coupling::UnresolvedCoupling> unresolvedCoupling_;
     std::vector<coupling::Particle> unresolved_;

@@ -3,6 +3,7 @@
 // as PSM solid fractions of its STL, a free-slip liquid surface, the paddle turning as a PSM
 // solid (RotatingPaddle), split into z slabs over the ranks of a communicator (lbm/Halo.h).
 // spinUpFlow drives it from rest; dissolveTablet will continue it.
+#include "coupling/ParticleOverlay.h"
 #include "VesselLattice.h"
 #include "geometry/Stl.h"
 #include "geometry/UspGeometry.h"
@@ -59,7 +60,10 @@ struct FlowParticle {
     std::array<double, 3> centre{0, 0, 0}, velocity{0, 0, 0}, spin{0, 0, 0}; // m, m/s, rad/s
     double radius = 0;                                                        // m
     bool resolved = true; // a PSM sphere; else unresolved (drag closure, coupling/UnresolvedCoupling)
+    int body = -1;        // resolved as part of that body (setParticles' bodies), not as its own sphere
 };
+// A bonded cluster mapped as one body (coupling::Body's fields in m, m/s and rad/s).
+using FlowBody = coupling::Body;
 struct FlowParticleLoad {
     std::array<double, 3> force{0, 0, 0}, torque{0, 0, 0}; // N, N·m about its centre
 };
@@ -94,9 +98,12 @@ public:
     // `kernelHalfWidth` cells with the reaction as a body force (a forced kernel then runs);
     // every rank gets them all. Empty: none. The liquid's books (liquidTorques) do not count
     // what particles exchange.
-    virtual void setParticles(const std::vector<FlowParticle>& particles, double kernelHalfWidth = 1.5) = 0;
-    // Collective: the fluid's force and torque on each particle (setParticles' order) that the
-    // last step exchanged, summed over the ranks.
+    // Bodies: the shapes of the particles with body >= 0 (coupling::ParticleOverlay's Body).
+    virtual void setParticles(const std::vector<FlowParticle>& particles, double kernelHalfWidth = 1.5,
+                              const std::vector<FlowBody>& bodies = {}) = 0;
+    // Collective: the fluid's force and torque on each particle (setParticles' order; nothing on a
+    // body's particles), then on each body (torque about its centre), that the last step
+    // exchanged, summed over the ranks.
     virtual std::vector<FlowParticleLoad> particleLoads() const = 0;
     // The paddle's solid at `angle` without a step (step() places it itself).
     virtual void placePaddle(double angle) = 0;
