@@ -265,35 +265,55 @@ int main(int argc, char** argv) {
                           << 2e3 * radius << " mm = " << 2 * radius / dx << " cells: "
                           << (dissolution::resolved(d, 2 * radius, dx) ? "resolved" : "unresolved") << " ("
                           << 100 * fraction << " % of its mass)\n";
-            const dissolution::HeapSource& h = d.heap;
-            const dissolution::HeapRegion r = dissolution::heapRegion(h, *contents.geometry);
-            const dissolution::DemStepPlan plan = dissolution::demStepPlan(d, u.dt, u.tipSpeed);
-            o << std::setprecision(4) << "  heap (dissolveTablet): " << h.count << " spheres of d = " << 2e3 * h.radius
-              << " mm = " << 2 * h.radius / dx << " cells, "
-              << (dissolution::resolved(d, 2 * h.radius, dx) ? "resolved" : "unresolved") << ", inserted within r < "
-              << r.radius * 1e3 << " mm from z = " << r.bottom * 1e3 << " to " << r.top * 1e3 << " mm\n"
-              << "  DEM: " << plan.contact.branch << ", contact time " << plan.contact.seconds << " s; "
-              << plan.subSteps << " steps of " << plan.dt << " s per lattice step (" << plan.contact.seconds / plan.dt
-              << " per contact), " << plan.subSteps / u.dt << " DEM steps per simulated second\n";
             const flow::Throughput throughput = flow::readThroughput();
             const double mlups = flow::expectedVesselMlups(throughput, *contents.fluid);
-            if (mlups > 0) {
+            // The wall time per simulated second of the lattice and of `count` particles' DEM.
+            const auto wallTime = [&](const dissolution::DemStepPlan& plan, long long count, double perParticleStep,
+                                      const std::string& what) {
+                if (mlups <= 0) return;
                 const double cells = double(flow::vesselLattice(*contents.geometry, dx).box.cells());
                 const double lattice = cells / (mlups * 1e6) / u.dt;
-                o << "  wall time per simulated second: lattice " << formatClock(lattice) << " at " << mlups
-                  << " MLUPS";
-                if (throughput.demParticleStep > 0) {
+                o << "  wall time per simulated second: lattice " << formatClock(lattice) << " at " << mlups << " MLUPS";
+                if (perParticleStep > 0) {
                     // The DEM runs on one thread whatever the lattice's threads (LIGGGHTS in-process).
-                    const double dem = throughput.demParticleStep * double(h.count) * plan.subSteps / u.dt;
-                    o << ", DEM " << formatClock(dem) << " (" << h.count << " particles moving, "
-                      << throughput.demParticleStep << " s a particle-step), together " << formatClock(lattice + dem)
-                      << "\n";
+                    const double dem = perParticleStep * double(count) * double(plan.subSteps) / u.dt;
+                    o << ", DEM " << formatClock(dem) << " (" << count << " " << what << ", " << perParticleStep
+                      << " s a particle-step), together " << formatClock(lattice + dem) << "\n";
                 } else {
-                    o << ", the DEM's " << plan.subSteps / u.dt << " steps on top\n";
+                    o << ", the DEM's " << double(plan.subSteps) / u.dt << " steps on top\n";
                 }
-            }
+            };
             try {
-                dissolution::checkParticles(d, *contents.geometry, "system/dissolution.yaml");
+                if (d.source == "tablet") {
+                    const dissolution::CompactedTablet t =
+                        dissolution::findCompactedTablet(c, d.tablet, "system/dissolution.yaml");
+                    const dissolution::DemStepPlan plan = dissolution::tabletStepPlan(d, t, u.dt);
+                    o << std::setprecision(4) << "  tablet (dissolveTablet): " << t.folder.string() << ", "
+                      << t.particles << " particles, " << t.diameter * 1e3 << " mm across = " << t.diameter / dx
+                      << " cells, " << t.height * 1e3 << " mm thick: one body to the flow while its bonds hold"
+                      << (t.diameter / dx < d.resolvedDiameter ? " (narrower than coupling.resolvedDiameter: its "
+                                                                 "shape is coarse on these cells)"
+                                                               : "")
+                      << "\n  DEM: the compaction's " << t.dem.dem.contact.type << " contacts and "
+                      << t.dem.dem.bonds.type << " bonds, " << plan.subSteps << " steps of " << plan.dt
+                      << " s per lattice step\n";
+                    wallTime(plan, t.particles, throughput.demTabletParticleStep, "particles of the tablet");
+                } else {
+                    const dissolution::HeapSource& h = d.heap;
+                    const dissolution::HeapRegion r = dissolution::heapRegion(h, *contents.geometry);
+                    const dissolution::DemStepPlan plan = dissolution::demStepPlan(d, u.dt, u.tipSpeed);
+                    o << std::setprecision(4) << "  heap (dissolveTablet): " << h.count << " spheres of d = "
+                      << 2e3 * h.radius << " mm = " << 2 * h.radius / dx << " cells, "
+                      << (dissolution::resolved(d, 2 * h.radius, dx) ? "resolved" : "unresolved")
+                      << ", inserted within r < " << r.radius * 1e3 << " mm from z = " << r.bottom * 1e3 << " to "
+                      << r.top * 1e3 << " mm\n"
+                      << "  DEM: " << plan.contact.branch << ", contact time " << plan.contact.seconds << " s; "
+                      << plan.subSteps << " steps of " << plan.dt << " s per lattice step ("
+                      << plan.contact.seconds / plan.dt << " per contact), " << double(plan.subSteps) / u.dt
+                      << " DEM steps per simulated second\n";
+                    wallTime(plan, h.count, throughput.demParticleStep, "particles moving");
+                    dissolution::checkParticles(d, *contents.geometry, "system/dissolution.yaml");
+                }
             } catch (const InputError& e) {
                 o << "  ERROR\n" << e.what() << "\n\n";
                 ++errors;

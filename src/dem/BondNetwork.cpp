@@ -367,4 +367,32 @@ BondCounts BondNetwork::counts(int pair) const {
     return c;
 }
 
+std::vector<std::int32_t> BondNetwork::largestCluster(const std::vector<std::int32_t>& tags) const {
+    std::vector<std::int32_t> sorted = tags;
+    std::sort(sorted.begin(), sorted.end());
+    const auto index = [&](std::int32_t tag) {
+        const auto it = std::lower_bound(sorted.begin(), sorted.end(), tag);
+        return it != sorted.end() && *it == tag ? std::size_t(it - sorted.begin()) : sorted.size();
+    };
+    std::vector<std::size_t> parent(sorted.size());
+    for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
+    const auto root = [&](std::size_t i) {
+        while (parent[i] != i) i = parent[i] = parent[parent[i]];
+        return i;
+    };
+    for (const auto& b : bonds_) {
+        if (!b.intact()) continue;
+        const std::size_t i = index(b.tagI), j = index(b.tagJ);
+        if (i < sorted.size() && j < sorted.size()) parent[root(i)] = root(j);
+    }
+    std::vector<std::size_t> size(sorted.size(), 0);
+    std::size_t largest = 0;
+    for (std::size_t i = 0; i < sorted.size(); ++i)
+        if (++size[root(i)] > size[largest]) largest = root(i);
+    std::vector<std::int32_t> out;
+    for (std::size_t i = 0; i < sorted.size(); ++i)
+        if (root(i) == largest) out.push_back(sorted[i]);
+    return out;
+}
+
 } // namespace tabletsim::dem

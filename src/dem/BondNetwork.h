@@ -75,6 +75,9 @@ public:
         if (ranks_ > 1) synchronise();
     }
     BondCounts counts(int pair = -1) const; // pair -1: all pairs; of this rank's copy
+    // Of `tags`, those in the largest set joined by intact bonds (a particle without an intact
+    // bond is a set of its own); sorted. Of this rank's copy.
+    std::vector<std::int32_t> largestCluster(const std::vector<std::int32_t>& tags) const;
     // Collective: per bond, the largest of tensile/strength and shear/strength it carried since
     // it formed (1 for a broken one), on every rank: how near the compact came to breaking.
     std::vector<double> peakLoads() const;

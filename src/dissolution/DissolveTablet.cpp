@@ -174,15 +174,6 @@ void writeTabletData(const fs::path& file, const dem::Particles& p, const std::v
     if (!out) throw Error("cannot write " + file.string());
 }
 
-// The DEM step of a tablet's coupled run: the compaction's (its contacts and bonds are what the
-// press made), at least coupling.demSubSteps a lattice step.
-DemStepPlan tabletStepPlan(const DissolutionSettings& d, const CompactedTablet& t, double latticeDt) {
-    DemStepPlan plan;
-    plan.contact = t.dem.plan.contact;
-    plan.subSteps = std::max<long long>(d.demSubSteps, (long long)std::ceil(latticeDt / t.dem.plan.timeStep * (1 - 1e-12)));
-    plan.dt = latticeDt / double(plan.subSteps);
-    return plan;
-}
 
 // Where a paddle mesh points (rad, modulo π): the principal axis of its element centres in the
 // x–y plane, ½ atan2(2 Σxy, Σ(x² − y²)) (collective over LIGGGHTS' ranks for `fixId`; from the
@@ -285,6 +276,14 @@ DemStepPlan demStepPlan(const DissolutionSettings& d, double latticeDt, double t
     plan.contact = dem::contactLaw("hertz").contactTime(hertz, pair);
     const double wanted = plan.contact.seconds / d.contact.stepsPerContact;
     plan.subSteps = std::max<long long>(d.demSubSteps, (long long)std::ceil(latticeDt / wanted * (1 - 1e-12)));
+    plan.dt = latticeDt / double(plan.subSteps);
+    return plan;
+}
+
+DemStepPlan tabletStepPlan(const DissolutionSettings& d, const CompactedTablet& t, double latticeDt) {
+    DemStepPlan plan;
+    plan.contact = t.dem.plan.contact;
+    plan.subSteps = std::max<long long>(d.demSubSteps, (long long)std::ceil(latticeDt / t.dem.plan.timeStep * (1 - 1e-12)));
     plan.dt = latticeDt / double(plan.subSteps);
     return plan;
 }
@@ -540,15 +539,31 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
         lig.commands({turn});
         lig.run(0, true); // a moving mesh needs LIGGGHTS' set-up before its first step
     }
-    // The tablet as the fluid sees it: one body of every particle (the bonds hold it).
+    // The tablet as the fluid sees it: one body of the largest set of particles its intact bonds
+    // join; the others (loose, or broken off later) are coupled one by one.
     std::unique_ptr<coupling::BondedBody> body;
-    if (fromTablet) {
-        const dem::Particles all = lig.gatherAll();
-        body = std::make_unique<coupling::BondedBody>(all, std::vector<char>(all.size(), 1), tabletAxis);
-        o << "The tablet as one body: " << body->members() << " particles, envelope " << 2e3 * body->envelopeRadius()
-          << " mm across (" << 2 * body->envelopeRadius() / u.dx << " cells), " << body->envelopeHeight() * 1e3
-          << " mm thick\n";
-    }
+    long long brokenSeen = -1;
+    const auto formBody = [&](const dem::Particles& all, double release) {
+        bonds->gatherState();
+        const long long broken = bonds->counts().broken;
+        if (broken == brokenSeen) return;
+        const bool first = brokenSeen < 0;
+        brokenSeen = broken;
+        const std::vector<std::int32_t> cluster = bonds->largestCluster(all.tag);
+        if (!first && body && cluster.size() == body->members()) return;
+        std::vector<char> member(all.size(), 0);
+        for (std::size_t i = 0; i < all.size(); ++i)
+            member[i] = std::binary_search(cluster.begin(), cluster.end(), all.tag[i]);
+        if (body) tabletAxis = body->motion(all).axis;
+        body.reset();
+        if (cluster.size() >= 2) body = std::make_unique<coupling::BondedBody>(all, member, tabletAxis);
+        o << "t = " << release << " s: " << broken << " bonds broken; the tablet's body holds " << cluster.size()
+          << " of " << all.size() << " particles";
+        if (body)
+            o << ", envelope " << 2e3 * body->envelopeRadius() << " mm across (" << 2 * body->envelopeRadius() / u.dx
+              << " cells), " << body->envelopeHeight() * 1e3 << " mm thick";
+        o << "\n";
+    };
     // The paddle LIGGGHTS turns must stand where the lattice's does: checked at every write.
     const TriangleMesh unturned = fs::exists(ownPaddle) ? setup.paddle : paddleMesh(coarse);
     const auto checkPaddle = [&](double at) {
@@ -615,6 +630,7 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
         auto t0 = Clock::now();
         const dem::Particles all = lig.gatherAll();
         const std::size_t n = all.size();
+        if (bonds) formBody(all, release);
         inFlow.resize(n);
         isResolved.resize(n);
         long long nowResolved = 0;
@@ -630,7 +646,11 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
             p.resolved = isResolved[i] = p.body >= 0 || resolved(d, 2 * p.radius, u.dx);
             nowResolved += p.resolved;
         }
-        if (body) bodies = {body->motion(all)};
+        bodies.clear();
+        if (body) {
+            bodies.push_back(body->motion(all));
+            tabletAxis = bodies[0].axis;
+        }
         if (nowResolved != resolvedCount) {
             o << "t = " << release << " s: " << nowResolved << " particles resolved, " << n - std::size_t(nowResolved)
               << " unresolved\n";
@@ -657,7 +677,7 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
         for (std::size_t i = 0; i < n; ++i) ownInertia[i] = ownInertia[i] && inFlow[i].body < 0;
         inner.correct(all, setup.fluid.density, u.dt, forces, torques, &ownInertia);
         if (body) {
-            std::array<double, 3> F = fluid[n].force, T = fluid[n].torque;
+            std::array<double, 3> F = fluid.at(n).force, T = fluid.at(n).torque;
             body->innerInertia(setup.fluid.density, u.dt, F, T);
             body->shareOut(F, T, all, forces);
         }
@@ -713,9 +733,8 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
                     io::writeParticles(folder / "particles.vtp", now.x, arrays);
                     extra["particleHash"] = dem::particleHash(now);
                     extra["particles"] = (long long)now.size();
-                    if (body) {
-                        const auto& axis = bodies.at(0).axis;
-                        for (double a : axis) extra["tabletAxis"].push_back(exactText(a));
+                    if (bonds) {
+                        for (double a : tabletAxis) extra["tabletAxis"].push_back(exactText(a));
                         extra["bondsIntact"] = bonds->counts().intact;
                         extra["bondsBroken"] = bonds->counts().broken;
                     }

@@ -8,6 +8,7 @@
 // time.yaml with the release clock), dissolveTablet.pvd and postProcessing/particles/; a killed
 // or stopped run continues from its last time folder.
 #include "DissolutionSettings.h"
+#include "TabletSource.h"
 #include "core/Case.h"
 #include "dem/ContactLaw.h"
 #include "geometry/UspGeometry.h"
@@ -25,6 +26,9 @@ struct DemStepPlan {
     double dt = 0;          // s, the lattice step / subSteps
 };
 DemStepPlan demStepPlan(const DissolutionSettings& d, double latticeDt, double tipSpeed);
+// A compacted tablet's: the compaction's step (its contacts and bonds are what the press made),
+// at least coupling.demSubSteps a lattice step.
+DemStepPlan tabletStepPlan(const DissolutionSettings& d, const CompactedTablet& t, double latticeDt);
 
 // The heap of particles.heap as dissolveTablet inserts it: a cylinder on the axis from just above
 // the bowl, as high as a loose fill (solid fraction 0.15) of `count` spheres.

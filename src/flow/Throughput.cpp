@@ -40,6 +40,7 @@ Throughput parse(const fs::path& file) {
     t.vesselMlups = y["vessel"].as<double>();
     for (const auto& kv : y["box"]) t.box[kv.first.as<std::string>()] = kv.second.as<double>();
     if (y["demParticleStep"]) t.demParticleStep = y["demParticleStep"].as<double>();
+    if (y["demTabletParticleStep"]) t.demTabletParticleStep = y["demTabletParticleStep"].as<double>();
     t.source = file.string() + " (" + y["cpu"].as<std::string>() + ", " + std::to_string(y["threads"].as<int>()) +
                " threads, " + y["measured"].as<std::string>() + ")";
     return t;
@@ -54,7 +55,9 @@ Throughput readThroughput() {
             const YAML::Node y = YAML::LoadFile(measured.string());
             if (y["cpu"] && y["cpu"].as<std::string>() == cpuModel()) {
                 Throughput t = parse(measured);
-                if (t.demParticleStep <= 0) t.demParticleStep = parse(etcDir() / "throughput.yaml").demParticleStep;
+                const Throughput etc = parse(etcDir() / "throughput.yaml");
+                if (t.demParticleStep <= 0) t.demParticleStep = etc.demParticleStep;
+                if (t.demTabletParticleStep <= 0) t.demTabletParticleStep = etc.demTabletParticleStep;
                 return t;
             }
         } catch (const YAML::Exception&) {

@@ -18,6 +18,9 @@ struct Throughput {
     // Hertz contacts and the vessel's walls; 0: not measured). lbmThroughput does not measure
     // it: a machine's own file takes it from etc/throughput.yaml.
     double demParticleStep = 0;
+    // The same for a compacted tablet at rest on the vessel bottom: the compaction's contacts
+    // (EEPA) and its bonds (dem::BondNetwork), the walls of the vessel and the paddle.
+    double demTabletParticleStep = 0;
 };
 
 std::filesystem::path measuredThroughputFile();

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <unistd.h>
 #include <fstream>
 #include <iterator>
 
@@ -73,4 +75,89 @@ TEST(CheckParticles, RefusesWhatTheCoupledRunCannotTake) {
     EXPECT_FALSE(refused("format: 1\nparticles:\n  heap:\n    radius: 3.5e-3\n    count: 2\n    spreadRadius: 0.012\n", ""));
     EXPECT_FALSE(refused("format: 1\ncoupling:\n  resolvedDiameter: 6\nparticles:\n  heap:\n    radius: 3.5e-3\n"
                          "    count: 2\n    spreadRadius: 0.012\n", ""));
+}
+
+TEST(TabletSource, SettingsNeedTheCompactionCaseAndKeepTheHeapsAside) {
+    const DissolutionSettings d = settings("format: 1\nparticles:\n  source: tablet\n  tablet:\n    case: ../pureApi\n"
+                                           "    tilt: 30\n  heap:\n    count: 5\n");
+    EXPECT_EQ(d.source, "tablet");
+    EXPECT_EQ(d.tablet.compactionCase, "../pureApi");
+    EXPECT_EQ(d.tablet.tilt, 30);
+    EXPECT_EQ(d.tablet.position[0], 0);
+    EXPECT_GT(d.tablet.settleTime, 0);
+    const auto message = [&](const std::string& text) {
+        try {
+            settings(text);
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    EXPECT_NE(message("format: 1\nparticles:\n  source: tablet\n").find("particles.tablet.case"), std::string::npos);
+    EXPECT_NE(message("format: 1\nparticles:\n  source: tablets\n").find("heap"), std::string::npos)
+        << "the choices are named";
+    EXPECT_NE(message("format: 1\nparticles:\n  source: tablet\n  tablet:\n    case: a\n    tilt: 120\n").find("tilt"),
+              std::string::npos);
+}
+
+// A flat disc of spheres set down on the bowl: its rim particles touch the spherical bottom with
+// the gap to spare, its centre stands above the bowl's lowest point by the sag at the rim.
+TEST(TabletSource, LiftOntoBowlRestsTheRimOnTheSphericalBottom) {
+    UspDimensions dims;
+    const double R = dims.vesselRadius(), r = 2e-4, rim = 5e-3, gap = 1e-5;
+    std::vector<double> x, radius;
+    for (int i = 0; i <= 10; ++i)
+        for (int j = 0; j <= 10; ++j) {
+            const double px = -rim + i * rim / 5, py = -rim + j * rim / 5;
+            if (std::hypot(px, py) > rim + 1e-12) continue;
+            x.insert(x.end(), {px, py, 0.03});
+            radius.push_back(r);
+        }
+    const double lift = liftOntoBowl(x, radius, dims, gap, "dissolution.yaml");
+    // The rim particle at rho = 5 mm: its centre within R − r of (0, 0, R).
+    const double expected = R - std::sqrt((R - r) * (R - r) - rim * rim) + gap - 0.03;
+    EXPECT_NEAR(lift, expected, 1e-12);
+    EXPECT_GT(0.03 + lift - r, R - std::sqrt(R * R - rim * rim) - 1e-12) << "no particle below the bowl";
+    // As wide as the vessel, or stood on edge up to the blade: refused, naming the key.
+    for (double scale : {9.9, 1.0}) {
+        std::vector<double> y = x;
+        for (std::size_t i = 0; i < radius.size(); ++i) {
+            y[3 * i] *= scale;
+            if (scale == 1.0) y[3 * i + 2] = 0.03 + 5 * y[3 * i + 1]; // tilted steeply: 50 mm high
+        }
+        try {
+            liftOntoBowl(y, radius, dims, gap, "dissolution.yaml");
+            ADD_FAILURE() << "accepted at scale " << scale;
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("particles.tablet"), std::string::npos) << e.what();
+        }
+    }
+}
+
+TEST(TabletSource, BadHandOffsAreRefusedNamingWhatToRun) {
+    namespace fs = std::filesystem;
+    const fs::path root = fs::temp_directory_path() / ("tabletSource" + std::to_string(::getpid()));
+    fs::remove_all(root);
+    fs::create_directories(root / "vessel/system");
+    const Case vessel(root / "vessel");
+    TabletSource t;
+    const auto message = [&] {
+        try {
+            findCompactedTablet(vessel, t, "system/dissolution.yaml");
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    t.compactionCase = "../press";
+    EXPECT_NE(message().find("not a case directory"), std::string::npos) << message();
+    fs::create_directories(root / "press/system");
+    EXPECT_NE(message().find("run compactTablet there first"), std::string::npos) << message();
+    // A compaction stopped before ejection.
+    fs::create_directories(root / "press/compaction/0.05");
+    std::ofstream(root / "press/compaction/0.05/time.yaml")
+        << "format: 1\ntime: 0.05\nname: \"0.05\"\nstep: 10\ndt: 1e-6\napplication: compactTablet\ninput: none\n"
+           "version: 0.1.0\ngitRevision: none\nwritten: 2026-12-18T00:00:00Z\nfiles: []\nstate:\n  stage: hold\n";
+    EXPECT_NE(message().find("not an ejected tablet"), std::string::npos) << message();
+    fs::remove_all(root);
 }

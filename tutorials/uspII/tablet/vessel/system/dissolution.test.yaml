@@ -1,0 +1,5 @@
+format: 1
+particles:
+  source: tablet
+  tablet:
+    case: ../../compaction/test   # pureApi -test's 200-particle tablet
