@@ -274,6 +274,8 @@ TEST(BondInLiggghts, ChainOfThreeBreaksAtItsWeakestBond) {
     b.lig->commands({"group ends id 1 3", "fix holdEnds ends setforce 0.0 0.0 0.0"});
     b.bonds->form(b.lig->gather(), {});
     ASSERT_EQ(b.bonds->bonds().size(), 2u);
+    // The set the bonds join (what dissolveTablet maps as one body); tag 4 has no bond.
+    EXPECT_EQ(b.bonds->largestCluster({3, 1, 4, 2}), (std::vector<std::int32_t>{1, 2, 3}));
     auto& a = *b.lig->lammps().atom;
     b.lig->run(0, true);
     a.v[a.map(1)][0] = -1e-4;
@@ -288,6 +290,7 @@ TEST(BondInLiggghts, ChainOfThreeBreaksAtItsWeakestBond) {
     const int weak = bonds[0].pair == 1 ? 0 : 1;
     EXPECT_FALSE(bonds[weak].intact()) << "the weak (2-3) bond should break";
     EXPECT_TRUE(bonds[1 - weak].intact()) << "the strong (1-2) bond should hold";
+    EXPECT_EQ(b.bonds->largestCluster({1, 2, 3}), (std::vector<std::int32_t>{1, 2}));
     std::cout << "chain: the 2-3 bond broke after " << steps << " steps\n";
 }
 
