@@ -17,16 +17,23 @@ using M3 = std::array<V3, 3>; // rows
 V3 cross(const V3& a, const V3& b) {
     return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
-double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-V3 times(const M3& m, const V3& v) { return {dot(m[0], v), dot(m[1], v), dot(m[2], v)}; }
+double dot(const V3& a, const V3& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+V3 times(const M3& m, const V3& v) {
+    return {dot(m[0], v), dot(m[1], v), dot(m[2], v)};
+}
 
-double determinant(const M3& m) { return dot(m[0], cross(m[1], m[2])); }
+double determinant(const M3& m) {
+    return dot(m[0], cross(m[1], m[2]));
+}
 // The inverse by cofactors (rows of the inverse's transpose are the cross products).
 M3 inverse(const M3& m) {
     const double det = determinant(m);
     const V3 c0 = cross(m[1], m[2]), c1 = cross(m[2], m[0]), c2 = cross(m[0], m[1]);
     M3 inv;
-    for (int i = 0; i < 3; ++i) inv[std::size_t(i)] = {c0[std::size_t(i)] / det, c1[std::size_t(i)] / det, c2[std::size_t(i)] / det};
+    for (int i = 0; i < 3; ++i)
+        inv[std::size_t(i)] = {c0[std::size_t(i)] / det, c1[std::size_t(i)] / det, c2[std::size_t(i)] / det};
     return inv;
 }
 M3 transpose(const M3& m) {
@@ -99,7 +106,9 @@ BondedBody::BondedBody(const dem::Particles& all, const std::vector<char>& membe
     for (std::size_t c = 0; c < 3; ++c) midOffset0_[c] = 0.5 * (env.bottom + env.top) * axis[c];
 }
 
-bool BondedBody::isMember(std::int32_t tag) const { return std::binary_search(tags_.begin(), tags_.end(), tag); }
+bool BondedBody::isMember(std::int32_t tag) const {
+    return std::binary_search(tags_.begin(), tags_.end(), tag);
+}
 
 Body BondedBody::motion(const dem::Particles& all) {
     std::vector<std::size_t> at(tags_.size(), all.size());
@@ -111,7 +120,8 @@ Body BondedBody::motion(const dem::Particles& all) {
     V3 centre{0, 0, 0}, velocity{0, 0, 0};
     for (std::size_t k = 0; k < tags_.size(); ++k) {
         const std::size_t i = at[k];
-        if (i == all.size()) throw Error("BondedBody: member " + std::to_string(tags_[k]) + " is not among the particles");
+        if (i == all.size())
+            throw Error("BondedBody: member " + std::to_string(tags_[k]) + " is not among the particles");
         massOf_[k] = all.mass[i];
         mass_ += massOf_[k];
         for (std::size_t c = 0; c < 3; ++c) {
@@ -159,8 +169,7 @@ Body BondedBody::motion(const dem::Particles& all) {
     return b;
 }
 
-void BondedBody::shareOut(const V3& force, const V3& torque, const dem::Particles& all,
-                          std::vector<V3>& forces) const {
+void BondedBody::shareOut(const V3& force, const V3& torque, const dem::Particles& all, std::vector<V3>& forces) const {
     M3 inertia{};
     for (std::size_t k = 0; k < tags_.size(); ++k) addInertia(inertia, massOf_[k], now_[k]);
     const V3 alpha = times(inverse(inertia), torque);

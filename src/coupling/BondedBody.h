@@ -46,10 +46,10 @@ public:
     double envelopeHeight() const { return 2 * halfHeight_; }
 
 private:
-    std::vector<std::int32_t> tags_;              // sorted
-    std::vector<double> massOf_;                  // per member, tags_ order
-    std::vector<std::array<double, 3>> released_; // members' positions from the centre of mass at release
-    std::vector<std::array<double, 3>> now_;      // the same now (the last motion())
+    std::vector<std::int32_t> tags_;               // sorted
+    std::vector<double> massOf_;                   // per member, tags_ order
+    std::vector<std::array<double, 3>> released_;  // members' positions from the centre of mass at release
+    std::vector<std::array<double, 3>> now_;       // the same now (the last motion())
     std::array<double, 3> axis0_{}, midOffset0_{}; // the envelope's axis and mid-point from the centre at release
     double envelopeRadius_ = 0, halfHeight_ = 0, gap_ = 0, mass_ = 0;
     Body last_{};

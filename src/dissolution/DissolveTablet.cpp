@@ -20,7 +20,6 @@
 #include "io/TimeFolder.h"
 #include "io/VtkWriters.h"
 
-#include <atom.h>
 #include <fix_mesh_surface.h>
 #include <lammps.h>
 #include <modify.h>
@@ -30,6 +29,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <numbers>
 #include <optional>
@@ -55,6 +55,21 @@ double bowlHeight(const UspDimensions& d, double rho) {
     return R - std::sqrt(std::max(0.0, R * R - rho * rho));
 }
 
+// What every LIGGGHTS of the coupled stage starts with.
+std::vector<std::string> preamble() {
+    return {"atom_style granular", "atom_modify map array",      "boundary f f f",
+            "newton off",          "communicate single vel yes", "units si"};
+}
+
+// After particles and contacts: the liquid's loads, the integrator, LIGGGHTS' thermo output.
+void appendLoadsAndIntegration(std::vector<std::string>& c) {
+    for (const auto& cmd : coupling::FluidLoads::commands()) c.push_back(cmd);
+    c.push_back("fix integrate all nve/sphere");
+    c.push_back("thermo_style custom step atoms ke");
+    c.push_back("thermo_modify lost ignore norm no");
+    c.push_back("thermo 100000");
+}
+
 // LIGGGHTS' set-up: box (the vessel's width, up to `top`), Hertz contacts, gravity, the liquid's loads, the integrator; a fresh
 // run inserts the heap. Walls (vessel, paddle) come separately, their fix ids new at every start
 // (see wallCommands).
@@ -62,8 +77,7 @@ std::vector<std::string> setupCommands(const DissolutionSettings& d, const flow:
                                        double top, const fs::path& restart) {
     const HeapSource& h = d.heap;
     const double L = s.dims.vesselRadius() + 4 * h.radius;
-    std::vector<std::string> c{"atom_style granular", "atom_modify map array",      "boundary f f f",
-                               "newton off",          "communicate single vel yes", "units si"};
+    std::vector<std::string> c = preamble();
     if (restart.empty()) {
         c.push_back("region domain block " + num(-L) + " " + num(L) + " " + num(-L) + " " + num(L) + " " +
                     num(-4 * h.radius) + " " + num(top + 4 * h.radius) + " units box");
@@ -103,11 +117,7 @@ std::vector<std::string> setupCommands(const DissolutionSettings& d, const flow:
                     "all_in yes particles_in_region " +
                     std::to_string(h.count) + " region heap ntry_mc 10000");
     }
-    for (const auto& cmd : coupling::FluidLoads::commands()) c.push_back(cmd);
-    c.push_back("fix integrate all nve/sphere");
-    c.push_back("thermo_style custom step atoms ke");
-    c.push_back("thermo_modify lost ignore norm no");
-    c.push_back("thermo 100000");
+    appendLoadsAndIntegration(c);
     return c;
 }
 
@@ -134,8 +144,7 @@ std::vector<std::string> wallCommands(const fs::path& dir, const std::string& id
 std::vector<std::string> tabletCommands(const CompactedTablet& t, double dt, const fs::path& data,
                                         const fs::path& restart, const std::vector<std::string>& contactProperties) {
     const dem::CompactionPlan& plan = t.dem.plan;
-    std::vector<std::string> c{"atom_style granular", "atom_modify map array",      "boundary f f f",
-                               "newton off",          "communicate single vel yes", "units si"};
+    std::vector<std::string> c = preamble();
     c.push_back(restart.empty() ? "read_data " + data.string() : "read_restart " + restart.string());
     c.push_back("neighbor " + num(plan.minRadius) + " bin");
     c.push_back("neigh_modify delay 0 binsize " + num(10 * plan.maxRadius)); // as the heap's (setupCommands)
@@ -143,20 +152,16 @@ std::vector<std::string> tabletCommands(const CompactedTablet& t, double dt, con
     c.push_back("timestep " + num(dt));
     c.push_back("fix gravity all gravity " + num(gravity) + " vector 0.0 0.0 -1.0");
     for (const auto& cmd : dem::BondNetwork::commands()) c.push_back(cmd);
-    for (const auto& cmd : coupling::FluidLoads::commands()) c.push_back(cmd);
-    c.push_back("fix integrate all nve/sphere");
-    c.push_back("thermo_style custom step atoms ke");
-    c.push_back("thermo_modify lost ignore norm no");
-    c.push_back("thermo 100000");
+    appendLoadsAndIntegration(c);
     return c;
 }
 
 // The compacted tablet's particles (its LIGGGHTS restart read in a LIGGGHTS of their own).
 dem::Particles tabletParticles(const CompactedTablet& t, MPI_Comm comm, const fs::path& log) {
     dem::Liggghts reader(comm, log);
-    reader.commands({"atom_style granular", "atom_modify map array", "boundary f f f", "newton off",
-                     "communicate single vel yes", "units si",
-                     "read_restart " + (t.folder / "liggghts.restart").string()});
+    std::vector<std::string> c = preamble();
+    c.push_back("read_restart " + (t.folder / "liggghts.restart").string());
+    reader.commands(c);
     return reader.gatherAll();
 }
 
@@ -466,7 +471,10 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
     double releaseMean = 0; // mean distance from the axis at release
     // Settle in the still liquid: gravity less buoyancy against Stokes drag (the lattice is not
     // stepped: the flow's clock stands until release).
-    const auto settle = [&](double radius, double settledVelocity, double settleTime, const std::string& key) {
+    // `speedNow`: the heap's fastest particle; the tablet's rigid motion |V| + |ω| R (its bonds
+    // ring on at a few mm/s after it is set down, the body no longer moves).
+    const auto settle = [&](double radius, double settledVelocity, double settleTime, const std::string& key,
+                            const std::function<double()>& speedNow, const std::string& what) {
         const double stokes = 3 * std::numbers::pi * setup.fluid.density * setup.fluid.kinematicViscosity * 2 * radius;
         lig.execute("fix settleDrag all viscous " + num(stokes));
         const long long chunk = std::max<long long>(1, std::llround(0.01 / plan.dt));
@@ -474,14 +482,26 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
         do {
             lig.run(chunk);
             settled += double(chunk) * plan.dt;
-            speed = lig.maxSpeed();
+            speed = speedNow();
         } while (speed > settledVelocity && settled < settleTime);
         lig.execute("unfix settleDrag");
         if (speed > settledVelocity)
             Log::warning("the " + std::string(fromTablet ? "tablet" : "heap") + " did not settle within " + key +
-                         " = " + exactText(settleTime) + " s (fastest particle " + exactText(speed) +
+                         " = " + exactText(settleTime) + " s (" + what + " " + exactText(speed) +
                          " m/s): released as it is");
         return std::pair{settled, speed};
+    };
+    const auto rigidSpeed = [&] {
+        const dem::Particles all = lig.gatherAll();
+        double speed = 0;
+        if (rank == 0) {
+            coupling::BondedBody whole(all, std::vector<char>(all.size(), 1), tabletAxis);
+            const coupling::Body b = whole.motion(all);
+            speed = std::hypot(b.velocity[0], b.velocity[1], b.velocity[2]) +
+                    std::hypot(b.spin[0], b.spin[1], b.spin[2]) * std::max(b.envelopeRadius, b.halfHeight);
+        }
+        MPI_Bcast(&speed, 1, MPI_DOUBLE, 0, comm);
+        return speed;
     };
     if (continued) {
         if (fromTablet) {
@@ -509,7 +529,8 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
         lig.screenOn(false);
         bonds->relax(lig.gatherAll());
         const auto [settled, speed] = settle(tablet->dem.plan.minRadius, d.tablet.settledVelocity,
-                                             d.tablet.settleTime, "particles.tablet.settleTime");
+                                             d.tablet.settleTime, "particles.tablet.settleTime", rigidSpeed,
+                                             "its rigid motion");
         bonds->gatherState();
         const dem::Particles all = lig.gatherAll();
         const HeapStats st = heapStats(all);
@@ -518,7 +539,8 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
         for (std::size_t i = 0; i < all.size(); ++i) lowest = std::min(lowest, all.x[3 * i + 2] - all.radius[i]);
         o << "Tablet set down and settled in " << settled << " s of DEM time: centre height " << st.meanHeight * 1e3
           << " mm, lowest surface " << lowest * 1e3 << " mm, " << bonds->counts().intact << " bonds intact ("
-          << bonds->counts().broken << " broken); fastest " << speed << " m/s\n";
+          << bonds->counts().broken << " broken); moving at " << speed << " m/s as a body, its fastest particle at "
+          << lig.maxSpeed() << " m/s\n";
         lig.commands({turn});
         lig.run(0, true);
     } else {
@@ -529,7 +551,8 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
             throw InputError(dissolutionFile + ": particles.heap.count " + std::to_string(h.count) +
                              ": LIGGGHTS inserted " + std::to_string(lig.particleCount()) + " of " +
                              std::to_string(h.count) + " particles: raise particles.heap.spreadRadius or lower count");
-        const auto [settled, speed] = settle(h.radius, h.settledVelocity, h.settleTime, "particles.heap.settleTime");
+        const auto [settled, speed] = settle(h.radius, h.settledVelocity, h.settleTime, "particles.heap.settleTime",
+                                             [&] { return lig.maxSpeed(); }, "fastest particle");
         const dem::Particles all = lig.gatherAll();
         const HeapStats s = heapStats(all);
         releaseMean = s.meanRadial;

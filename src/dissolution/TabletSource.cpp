@@ -21,8 +21,7 @@ CompactedTablet findCompactedTablet(const Case& c, const TabletSource& t, const 
         refuse(dir.string() + " is not a case directory (no system/): name the compaction case, relative to " +
                fs::absolute(c.root()).string());
     const std::vector<io::TimeEntry> times = io::listTimes(dir / "compaction");
-    if (times.empty())
-        refuse(dir.string() + " has no compaction/<t>/ folder: run compactTablet there first");
+    if (times.empty()) refuse(dir.string() + " has no compaction/<t>/ folder: run compactTablet there first");
     CompactedTablet r;
     r.folder = times.back().folder;
     r.info = io::readTimeInfo(r.folder); // a restart or bonds file changed since: refused here
@@ -56,8 +55,9 @@ double liftOntoBowl(const std::vector<double>& x, const std::vector<double>& rad
         const double rho = std::hypot(x[3 * i], x[3 * i + 1]), inner = R - radius[i];
         widest = std::max(widest, rho + radius[i]);
         if (rho >= inner)
-            throw InputError(file + ": error: key 'particles.tablet': the tablet reaches " + exactText(rho + radius[i]) +
-                             " m from the vessel's axis, as wide as the vessel (radius " + exactText(R) +
+            throw InputError(file + ": error: key 'particles.tablet': the tablet reaches " +
+                             exactText(rho + radius[i]) + " m from the vessel's axis, as wide as the vessel (radius " +
+                             exactText(R) +
                              " m): place it nearer the axis (particles.tablet.position) or press a smaller one");
         lift = std::max(lift, R - std::sqrt(inner * inner - rho * rho) - x[3 * i + 2] + gap);
     }

@@ -63,7 +63,8 @@ std::array<double, 3> crossed(const std::array<double, 3>& a, const std::array<d
 
 TEST(BondedBody, SharedOutLoadsAddUpToTheBodysForceAndTorque) {
     auto spheres = compact({0.01, -0.02, 0.03}, 4e-4, 7e-4, 5e-3, 2e-3);
-    for (std::size_t i = 0; i < spheres.size(); ++i) spheres[i].radius *= 1 + 0.2 * std::sin(double(i)); // unequal masses
+    for (std::size_t i = 0; i < spheres.size(); ++i)
+        spheres[i].radius *= 1 + 0.2 * std::sin(double(i)); // unequal masses
     const dem::Particles all = asDem(spheres, 2500);
     BondedBody body(all, std::vector<char>(all.size(), 1), {0, 0, 1});
     const Body b = body.motion(all);
