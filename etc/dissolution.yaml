@@ -33,8 +33,8 @@ particles:                    # what dissolveTablet puts into the developed flow
   tablet:                     # case: the compaction case (relative to this case), its latest compaction/<t>/
     position: [0, 0]          # m, the tablet's axis from the vessel's (x, y)
     tilt: 0                   # degrees of its axis from the vertical, about x (0: flat, as the USP drops it)
-    settledVelocity: 2.0e-3   # m/s: settled on the bottom without flow until every particle is slower
-    settleTime: 0.1           # s of DEM time at most (at the compaction's DEM step)
+    settledVelocity: 2.0e-3   # m/s: settled on the bottom without flow once it moves slower as a body (|V| + |w|R)
+    settleTime: 0.5           # s of DEM time at most (at the compaction's DEM step; pureApi -test's took 0.17 s)
 contact:                      # the coupled stage's Hertz contacts (seed Table 2.1)
   youngsModulus: 6.13e6       # Pa
   poissonsRatio: 0.225

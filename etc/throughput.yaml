@@ -14,9 +14,10 @@ vessel: 172.0
 # in the flow": 0.37 ms a DEM step; at rest 0.12 ms).
 demParticleStep: 3.7e-7
 # The same for a compacted tablet resting on the vessel bottom (the compaction's EEPA contacts and
-# its parallel bonds): tutorials/uspII/tablet -test's 200 particles, 321 555 DEM steps in 94.3 s
-# (docs/validation.md, "The compacted tablet in the vessel").
-demTabletParticleStep: 1.47e-6
+# its parallel bonds): the 1203 particles of tutorials/compaction/pureApi in the 1 mm flow at
+# 50 rpm, 321 750 DEM steps in 949 s, 2.45e-6 (the 200 of its -test tablet: 1.47e-6; both with
+# the other core busy; docs/validation.md, "The compacted tablet in the vessel").
+demTabletParticleStep: 2.45e-6
 # lbmThroughput full run (304^3 box), 2 cores, 2026-12-15 05:12.
 box:
   bgk fp32: 331.6

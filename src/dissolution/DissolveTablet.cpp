@@ -20,6 +20,7 @@
 #include "io/TimeFolder.h"
 #include "io/VtkWriters.h"
 
+#include <atom.h>
 #include <fix_mesh_surface.h>
 #include <lammps.h>
 #include <modify.h>
@@ -139,13 +140,14 @@ std::vector<std::string> wallCommands(const fs::path& dir, const std::string& id
                 w.settings};
 }
 
-// The tablet's LIGGGHTS: its particles from `data` (a fresh run) or the coupled run's restart,
-// the compaction's contact law and the bonds' fixes, gravity, the liquid's loads.
-std::vector<std::string> tabletCommands(const CompactedTablet& t, double dt, const fs::path& data,
-                                        const fs::path& restart, const std::vector<std::string>& contactProperties) {
+// The tablet's LIGGGHTS: its particles and their contact history from `restart` (the set-down
+// tablet's, or the coupled run's own), the compaction's contact law and the bonds' fixes,
+// gravity, the liquid's loads.
+std::vector<std::string> tabletCommands(const CompactedTablet& t, double dt, const fs::path& restart,
+                                        const std::vector<std::string>& contactProperties) {
     const dem::CompactionPlan& plan = t.dem.plan;
     std::vector<std::string> c = preamble();
-    c.push_back(restart.empty() ? "read_data " + data.string() : "read_restart " + restart.string());
+    c.push_back("read_restart " + restart.string());
     c.push_back("neighbor " + num(plan.minRadius) + " bin");
     c.push_back("neigh_modify delay 0 binsize " + num(10 * plan.maxRadius)); // as the heap's (setupCommands)
     c.insert(c.end(), contactProperties.begin(), contactProperties.end());
@@ -156,27 +158,58 @@ std::vector<std::string> tabletCommands(const CompactedTablet& t, double dt, con
     return c;
 }
 
-// The compacted tablet's particles (its LIGGGHTS restart read in a LIGGGHTS of their own).
-dem::Particles tabletParticles(const CompactedTablet& t, MPI_Comm comm, const fs::path& log) {
-    dem::Liggghts reader(comm, log);
+// The compacted tablet set down in the vessel, written as the LIGGGHTS restart `out`: the
+// compaction's restart read on this rank alone (LIGGGHTS widens the box of a restart with
+// per-atom data only serially, `change_box … force`) so that the contact history (EEPA's plastic
+// overlaps of the unbonded contacts) goes with it; the box made the vessel's; the tablet turned
+// by `tilt` (degrees, about x through its centre of mass), moved over `position` and lowered onto
+// the bowl with a tenth of the smallest radius to spare (liftOntoBowl), at rest.
+void setDownTablet(const CompactedTablet& t, const flow::FlowSetup& s, const TabletSource& source, double top,
+                   const std::vector<std::string>& contactProperties, const fs::path& out, const fs::path& log,
+                   const std::string& file) {
+    const dem::CompactionPlan& plan = t.dem.plan;
+    const double L = s.dims.vesselRadius() + 4 * plan.maxRadius;
+    dem::Liggghts lig(MPI_COMM_SELF, log);
     std::vector<std::string> c = preamble();
     c.push_back("read_restart " + (t.folder / "liggghts.restart").string());
-    reader.commands(c);
-    return reader.gatherAll();
-}
-
-// The particles at `x` as a LIGGGHTS data file in the vessel's box (at rest).
-void writeTabletData(const fs::path& file, const dem::Particles& p, const std::vector<double>& x, int types,
-                     double halfWidth, double bottom, double top) {
-    std::ofstream out(file);
-    out << std::setprecision(17) << "LIGGGHTS data file: the compacted tablet set down in the vessel (tabletsim)\n\n"
-        << p.size() << " atoms\n" << types << " atom types\n\n"
-        << -halfWidth << " " << halfWidth << " xlo xhi\n" << -halfWidth << " " << halfWidth << " ylo yhi\n"
-        << bottom << " " << top << " zlo zhi\n\nAtoms\n\n";
-    for (std::size_t i = 0; i < p.size(); ++i) // id type diameter density x y z
-        out << p.tag[i] << " " << p.type[i] << " " << 2 * p.radius[i] << " " << p.mass[i] / sphereVolume(p.radius[i])
-            << " " << x[3 * i] << " " << x[3 * i + 1] << " " << x[3 * i + 2] << "\n";
-    if (!out) throw Error("cannot write " + file.string());
+    c.push_back("change_box all x final " + num(-L) + " " + num(L) + " y final " + num(-L) + " " + num(L) +
+                " z final " + num(-4 * plan.maxRadius) + " " + num(top + 4 * plan.maxRadius) + " force units box");
+    c.push_back("neighbor " + num(plan.minRadius) + " bin");
+    c.push_back("neigh_modify delay 0");
+    c.insert(c.end(), contactProperties.begin(), contactProperties.end());
+    for (const auto& cmd : dem::BondNetwork::commands()) c.push_back(cmd); // takes the wetness back
+    lig.commands(c);
+    dem::BondNetwork none(t.dem.dem.bonds, MPI_COMM_SELF); // its fix's callback, no bonds: nothing moves
+    none.attach(lig);
+    const dem::Particles all = lig.gatherAll();
+    double centre[3] = {0, 0, 0}, mass = 0;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+        for (std::size_t k = 0; k < 3; ++k) centre[k] += all.mass[i] * all.x[3 * i + k];
+        mass += all.mass[i];
+    }
+    for (double& v : centre) v /= mass;
+    const double tilt = source.tilt * std::numbers::pi / 180;
+    std::vector<double> placed(all.x.size());
+    for (std::size_t i = 0; i < all.size(); ++i) {
+        const double y = all.x[3 * i + 1] - centre[1], z = all.x[3 * i + 2] - centre[2];
+        placed[3 * i] = all.x[3 * i] - centre[0] + source.position[0];
+        placed[3 * i + 1] = std::cos(tilt) * y - std::sin(tilt) * z + source.position[1];
+        placed[3 * i + 2] = std::sin(tilt) * y + std::cos(tilt) * z;
+    }
+    const double lift = liftOntoBowl(placed, all.radius, s.dims, 0.1 * plan.minRadius, file);
+    // Moved in place (displace_atoms refuses a restart's per-atom data too; on one rank nothing
+    // changes rank), at rest. (The unbonded contacts' tangential springs keep their direction: a
+    // tilt turns them off by that angle.)
+    auto& a = *lig.lammps().atom;
+    for (std::size_t k = 0; k < all.size(); ++k) {
+        const int i = a.map(all.tag[k]);
+        for (std::size_t d = 0; d < 3; ++d) {
+            a.x[i][d] = placed[3 * k + d] + (d == 2 ? lift : 0.0);
+            a.v[i][d] = a.omega[i][d] = 0.0;
+        }
+    }
+    lig.run(0, true); // the pair style takes its contact history back from the restart's per-atom data
+    lig.execute("write_restart " + out.string());
 }
 
 
@@ -425,37 +458,32 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
     const double tilt = d.tablet.tilt * std::numbers::pi / 180;
     std::array<double, 3> tabletAxis{0, -std::sin(tilt), std::cos(tilt)};
     if (fromTablet) {
-        fs::path data;
-        if (!continued) {
-            // Turned by the tilt about its centre of mass, moved over `position` and lowered onto
-            // the bowl with a tenth of the smallest radius to spare.
-            const dem::Particles all = tabletParticles(*tablet, comm, work / "log.liggghts.tablet");
-            double centre[3] = {0, 0, 0}, mass = 0;
-            for (std::size_t i = 0; i < all.size(); ++i) {
-                for (std::size_t k = 0; k < 3; ++k) centre[k] += all.mass[i] * all.x[3 * i + k];
-                mass += all.mass[i];
-            }
-            for (double& v : centre) v /= mass;
-            std::vector<double> placed(all.x.size());
-            for (std::size_t i = 0; i < all.size(); ++i) {
-                const double y = all.x[3 * i + 1] - centre[1], z = all.x[3 * i + 2] - centre[2];
-                placed[3 * i] = all.x[3 * i] - centre[0] + d.tablet.position[0];
-                placed[3 * i + 1] = std::cos(tilt) * y - std::sin(tilt) * z + d.tablet.position[1];
-                placed[3 * i + 2] = std::sin(tilt) * y + std::cos(tilt) * z;
-            }
-            const double lift = liftOntoBowl(placed, all.radius, setup.dims, 0.1 * tablet->dem.plan.minRadius,
-                                             dissolutionFile);
-            for (std::size_t i = 0; i < all.size(); ++i) placed[3 * i + 2] += lift;
-            data = work / "tablet.data";
-            const dem::CompactionPlan& cp = tablet->dem.plan;
-            if (rank == 0)
-                writeTabletData(data, all, placed, std::max(cp.dieWallType, cp.punchType),
-                                setup.dims.vesselRadius() + 4 * cp.maxRadius, -4 * cp.maxRadius, top + 4 * cp.maxRadius);
-            MPI_Barrier(comm);
-        }
-        const dem::ContactCommands contact = dem::contactCommands(tablet->dem.plan, tablet->dem.dem, tablet->dem.compression);
+        const dem::ContactCommands contact =
+            dem::contactCommands(tablet->dem.plan, tablet->dem.dem, tablet->dem.compression);
         walls = {tablet->dem.plan.dieWallType, contact.model, contact.settings};
-        lig.commands(tabletCommands(*tablet, plan.dt, data, restart, contact.properties));
+        fs::path particlesFrom = restart;
+        if (!continued) {
+            particlesFrom = work / "tablet.restart";
+            // On rank 0 alone; what it refuses, every rank refuses.
+            std::string refused;
+            bool input = false;
+            if (rank == 0) try {
+                    setDownTablet(*tablet, setup, d.tablet, top, contact.properties, particlesFrom,
+                                  work / "log.liggghts.tablet", dissolutionFile);
+                } catch (const InputError& e) {
+                    refused = e.what();
+                    input = true;
+                } catch (const std::exception& e) {
+                    refused = e.what();
+                }
+            int sizes[2] = {int(refused.size()), input};
+            MPI_Bcast(sizes, 2, MPI_INT, 0, comm);
+            refused.resize(std::size_t(sizes[0]));
+            MPI_Bcast(refused.data(), sizes[0], MPI_CHAR, 0, comm);
+            if (sizes[1]) throw InputError(refused);
+            if (!refused.empty()) throw Error(refused);
+        }
+        lig.commands(tabletCommands(*tablet, plan.dt, particlesFrom, contact.properties));
         bonds = std::make_unique<dem::BondNetwork>(tablet->dem.dem.bonds, comm);
         bonds->attach(lig);
         bonds->read((continued ? from->folder : tablet->folder) / "bonds.state");
@@ -522,7 +550,7 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
         releaseMean = number("releaseMeanRadius");
         o << "Particle state identical to the one written (" << lig.particleCount() << " particles)\n";
     } else if (fromTablet) {
-        // Set down at rest (tablet.data); its bonds take the state they are in as their rest
+        // Set down at rest (setDownTablet); its bonds take the state they are in as their rest
         // state (as after ejection), then it settles.
         lig.screenOn(true);
         lig.run(0, true);
