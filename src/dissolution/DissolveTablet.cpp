@@ -657,6 +657,7 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
     std::vector<std::array<double, 3>> forces, torques;
     std::vector<bool> isResolved;
     std::vector<flow::FlowBody> bodies;
+    bool freshRelease = !continued;
     double fluidForceZ = 0;
     long long resolvedCount = -1;
     // Wall time of the coupled step's parts (s): lattice, particle mapping, DEM, exchange.
@@ -716,7 +717,24 @@ void runDissolveTablet(const Case& c, MPI_Comm comm, bool dryRun, bool requireDe
         angle += omega * u.dt;
         tFlow += since(t0);
         t0 = Clock::now();
-        const std::vector<flow::FlowParticleLoad> fluid = flow->particleLoads();
+        std::vector<flow::FlowParticleLoad> fluid = flow->particleLoads();
+        if (freshRelease) {
+            // The liquid that stood where resolved particles and the body were laid over the flow
+            // is stopped in this first step; that momentum is the laying's, not the liquid's push
+            // (for the 1 mm tablet at 50 rpm 0.021 N upward, more than its weight in the liquid).
+            double dropped = 0;
+            bool any = false;
+            for (std::size_t i = 0; i < fluid.size(); ++i)
+                if (i >= n || isResolved[i]) {
+                    dropped += fluid[i].force[2];
+                    fluid[i] = {};
+                    any = true;
+                }
+            if (any)
+                o << "t = " << release << " s: the first step's exchange with the resolved particles and bodies ("
+                  << dropped << " N upward), the liquid that stood where they were laid, is not given to them\n";
+            freshRelease = false;
+        }
         forces.resize(n);
         torques.resize(n);
         for (std::size_t i = 0; i < n; ++i) {
